@@ -1,0 +1,1 @@
+//! Motion planning: MoveAbsJ/MoveJ/MoveL/MoveC, zones and the speed law on top of `otg` (issue 6).

@@ -1,0 +1,4 @@
+//! The RAPID front end: source loading, the pest grammar, the typed AST, the printer and the checker.
+
+pub mod ast;
+pub mod diag;
