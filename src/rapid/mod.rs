@@ -1,4 +1,5 @@
 //! The RAPID front end: source loading, the pest grammar, the typed AST, the printer and the checker.
 
 pub mod ast;
+pub mod check;
 pub mod diag;
