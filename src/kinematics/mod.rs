@@ -1,1 +1,15 @@
-//! Kinematics with no knowledge of RAPID: rotations, frames, DH and URDF forward kinematics, inverse kinematics and configuration data (issue 3).
+//! Kinematics with no knowledge of RAPID: rotations, frames, DH and URDF forward kinematics,
+//! Jacobian and singularities, analytic and numerical inverse kinematics, ABB configuration data.
+//!
+//! Units are SI throughout (metres, radians); conversion to mm and degrees happens at the RAPID
+//! and CLI boundaries. Nothing here does IO or reads a clock, and results are bit-identical for
+//! the same input.
+
+pub mod error;
+pub mod frames;
+pub mod pose;
+pub mod rotation;
+
+pub use error::KinematicsError;
+pub use frames::{Frames, WorkObject};
+pub use pose::Pose;
