@@ -1,7 +1,18 @@
 //! `rapidvc check PATH... [--format json] [--syntax-only]`.
+//!
+//! Diagnostics go to stdout (text, or one JSON array with `--format json`); the one-line summary
+//! `N files, M modules, R routines, E errors, W warnings` goes to stderr so that JSON output stays
+//! machine-readable. Exit status: 0 without errors (warnings allowed), 1 with errors, 2 when a path
+//! cannot be read or holds no RAPID files.
 
+use std::io::Write as _;
 use std::path::PathBuf;
 use std::process::ExitCode;
+
+use crate::rapid::ast::Item;
+use crate::rapid::diag::{self, Diagnostic};
+use crate::rapid::parser::{LoadedUnit, parse_sources};
+use crate::rapid::source::{SourceMap, load_paths};
 
 #[derive(Debug, clap::Args)]
 pub struct CheckArgs {
@@ -22,6 +33,116 @@ pub enum Format {
     Json,
 }
 
-pub fn run(_args: CheckArgs) -> ExitCode {
-    super::not_yet("check", 2)
+/// The outcome of checking a set of paths, before rendering.
+#[derive(Debug)]
+pub struct CheckReport {
+    pub map: SourceMap,
+    pub units: Vec<LoadedUnit>,
+    pub diagnostics: Vec<Diagnostic>,
+    /// A path could not be read or held no RAPID files (exit status 2).
+    pub io_problem: bool,
+    /// The checker did not run (syntax only).
+    pub syntax_only: bool,
+}
+
+impl CheckReport {
+    pub fn errors(&self) -> usize {
+        self.diagnostics.iter().filter(|d| d.is_error()).count()
+    }
+
+    pub fn warnings(&self) -> usize {
+        self.diagnostics.len() - self.errors()
+    }
+
+    /// `N files, M modules, R routines, E errors, W warnings`.
+    pub fn summary(&self) -> String {
+        let modules: usize = self.units.iter().map(|u| u.unit.modules.len()).sum();
+        let routines: usize = self
+            .units
+            .iter()
+            .flat_map(|u| &u.unit.modules)
+            .flat_map(|m| &m.items)
+            .filter(|i| matches!(i, Item::Routine(_)))
+            .count();
+        let files = self.map.files().iter().filter(|f| f.readable).count();
+        format!(
+            "{} {}, {} {}, {} {}, {} {}, {} {}",
+            files,
+            plural(files, "file"),
+            modules,
+            plural(modules, "module"),
+            routines,
+            plural(routines, "routine"),
+            self.errors(),
+            plural(self.errors(), "error"),
+            self.warnings(),
+            plural(self.warnings(), "warning"),
+        )
+    }
+
+    pub fn exit_code(&self) -> u8 {
+        if self.io_problem {
+            super::EXIT_USAGE
+        } else if self.errors() > 0 {
+            1
+        } else {
+            0
+        }
+    }
+}
+
+fn plural(n: usize, word: &str) -> String {
+    if n == 1 {
+        word.to_owned()
+    } else {
+        format!("{word}s")
+    }
+}
+
+/// Whether `check_paths` runs the name and type checker after parsing.
+const CHECKER_AVAILABLE: bool = false;
+
+/// Loads, parses and (unless `syntax_only`) checks the paths.
+pub fn check_paths(paths: &[PathBuf], syntax_only: bool) -> CheckReport {
+    let (map, mut diagnostics) = load_paths(paths);
+    let io_problem = diagnostics
+        .iter()
+        .any(|d| d.code == "E0001" || d.code == "E0004");
+    let (units, parse_diags) = parse_sources(&map);
+    diagnostics.extend(parse_diags);
+    // The checker (names, types, signatures) hooks in here once it lands; until then only the
+    // syntax is checked and `run` says so.
+    diag::sort(&mut diagnostics);
+    CheckReport {
+        map,
+        units,
+        diagnostics,
+        io_problem,
+        // Without the checker every run is syntax-only, whatever was asked for.
+        syntax_only: syntax_only || !CHECKER_AVAILABLE,
+    }
+}
+
+pub fn run(args: CheckArgs) -> ExitCode {
+    let report = check_paths(&args.paths, args.syntax_only);
+    if !args.syntax_only && report.syntax_only {
+        eprintln!(
+            "note: the name and type checker is not available yet; only the syntax was checked"
+        );
+    }
+    let out = match args.format {
+        Format::Text => report
+            .diagnostics
+            .iter()
+            .map(|d| diag::render_text(d, &report.map) + "\n")
+            .collect::<String>(),
+        Format::Json => diag::render_json(&report.diagnostics, &report.map) + "\n",
+    };
+    let mut stdout = std::io::stdout().lock();
+    // A closed pipe (`| head`) is not an error.
+    let _ = stdout
+        .write_all(out.as_bytes())
+        .and_then(|()| stdout.flush());
+    eprintln!("{}", report.summary());
+    ExitCode::from(report.exit_code())
 }

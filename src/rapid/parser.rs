@@ -1,0 +1,1529 @@
+//! The RAPID parser: drives the pest grammar in `grammar/rapid.pest` and builds the typed AST.
+//!
+//! Parsing works item by item so that one broken routine or declaration does not hide the errors
+//! of the others: the parser reads a module head, then as many declarations and routines as parse
+//! in one go; where an item fails it reports the error at the furthest position the grammar
+//! reached, skips to a synchronisation point (the end of the routine, the `;` of a declaration or
+//! the next item keyword) and goes on. Core code: no IO, no clock; the same text gives the same
+//! tree and the same diagnostics.
+
+use std::sync::LazyLock;
+
+use pest::Parser as _;
+use pest::iterators::Pair;
+use pest::pratt_parser::{Assoc, Op, PrattParser};
+
+use super::ast::*;
+use super::diag::Diagnostic;
+use super::source::SourceMap;
+
+#[derive(pest_derive::Parser)]
+#[grammar = "../grammar/rapid.pest"]
+struct RapidParser;
+
+/// Syntax diagnostics (`E01xx`/`W01xx`): code and one-line description.
+pub const SYNTAX_CODES: &[(&str, &str)] = &[
+    (
+        "E0101",
+        "unexpected token: the text does not continue as RAPID syntax allows",
+    ),
+    ("E0102", "a string literal is not closed on its line"),
+    (
+        "E0103",
+        "a module is not closed with ENDMODULE before the end of the file",
+    ),
+    (
+        "E0104",
+        "text outside a module: every declaration and routine belongs to a MODULE",
+    ),
+    ("E0105", "a reserved word is used where a name is expected"),
+    ("E0106", "a numeric literal is out of range"),
+    (
+        "E0107",
+        "a string contains an invalid escape (only `\\\\` and `\\hh` are allowed)",
+    ),
+    ("E0108", "an array has more than three dimensions"),
+    ("E0109", "expressions or statements are nested too deeply"),
+    ("E0110", "a `%%%` header is not closed"),
+    (
+        "E0111",
+        "a new MODULE starts before the previous one is closed with ENDMODULE",
+    ),
+    (
+        "W0101",
+        "a string literal is longer than 80 characters (the controller raises ERR_STRTOOLNG)",
+    ),
+    ("W0102", "the file contains no module"),
+];
+
+/// Deepest nesting of expressions and statements the builder accepts.
+const MAX_DEPTH: u32 = 100;
+
+/// RAPID's operator priorities, lowest first (Technical reference manual, "Priority between
+/// operators"): `OR XOR NOT`, then `AND`, then comparisons, then `+ -`, then `* / DIV MOD`.
+/// Unary minus and plus bind tightest. Operators of equal priority associate to the left.
+static PRATT: LazyLock<PrattParser<Rule>> = LazyLock::new(|| {
+    PrattParser::new()
+        .op(Op::infix(Rule::op_or, Assoc::Left)
+            | Op::infix(Rule::op_xor, Assoc::Left)
+            | Op::prefix(Rule::op_not))
+        .op(Op::infix(Rule::op_and, Assoc::Left))
+        .op(Op::infix(Rule::op_lt, Assoc::Left)
+            | Op::infix(Rule::op_le, Assoc::Left)
+            | Op::infix(Rule::op_eq, Assoc::Left)
+            | Op::infix(Rule::op_ne, Assoc::Left)
+            | Op::infix(Rule::op_ge, Assoc::Left)
+            | Op::infix(Rule::op_gt, Assoc::Left))
+        .op(Op::infix(Rule::op_add, Assoc::Left) | Op::infix(Rule::op_sub, Assoc::Left))
+        .op(Op::infix(Rule::op_mul, Assoc::Left)
+            | Op::infix(Rule::op_div, Assoc::Left)
+            | Op::infix(Rule::op_intdiv, Assoc::Left)
+            | Op::infix(Rule::op_mod, Assoc::Left))
+        .op(Op::prefix(Rule::op_neg) | Op::prefix(Rule::op_pos))
+});
+
+static DETAIL: std::sync::Once = std::sync::Once::new();
+
+/// One parsed file together with the task it belongs to (controller backups).
+#[derive(Debug, Clone, PartialEq)]
+pub struct LoadedUnit {
+    pub file: FileId,
+    pub task: Option<String>,
+    pub unit: SourceUnit,
+}
+
+/// Parses every readable file of the map, in file order.
+pub fn parse_sources(map: &SourceMap) -> (Vec<LoadedUnit>, Vec<Diagnostic>) {
+    let mut units = Vec::new();
+    let mut diags = Vec::new();
+    for f in map.files().iter().filter(|f| f.readable) {
+        let (unit, d) = parse_unit(f.id, &f.text);
+        diags.extend(d);
+        units.push(LoadedUnit {
+            file: f.id,
+            task: f.task.clone(),
+            unit,
+        });
+    }
+    (units, diags)
+}
+
+/// Parses the text of one file (one or several modules).
+pub fn parse_unit(file: FileId, text: &str) -> (SourceUnit, Vec<Diagnostic>) {
+    // Error detail (expected literal tokens) is a process-wide pest setting; it is only ever
+    // switched on, so messages never depend on what other threads do.
+    DETAIL.call_once(|| pest::set_error_detail(true));
+    let mut p = TopParser {
+        file,
+        text,
+        diags: Vec::new(),
+    };
+    let modules = p.unit();
+    (SourceUnit { file, modules }, p.diags)
+}
+
+struct TopParser<'t> {
+    file: FileId,
+    text: &'t str,
+    diags: Vec<Diagnostic>,
+}
+
+/// What kind of item starts at a position, for error recovery.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum ItemKind {
+    Routine,
+    Record,
+    Data,
+}
+
+impl<'t> TopParser<'t> {
+    fn span(&self, start: usize, end: usize) -> Span {
+        Span::new(self.file, start, end)
+    }
+
+    fn unit(&mut self) -> Vec<Module> {
+        let mut modules = Vec::new();
+        let mut pos = 0;
+        let len = self.text.len();
+        loop {
+            pos = skip_trivia(self.text, pos);
+            if pos >= len {
+                break;
+            }
+            let rest = &self.text[pos..];
+            if let Some(after) = rest.strip_prefix("%%%") {
+                match after.find("%%%") {
+                    Some(end) => pos += 3 + end + 3,
+                    None => {
+                        self.diags.push(
+                            Diagnostic::error(
+                                "E0110",
+                                self.span(pos, pos + 3),
+                                "the `%%%` header is not closed",
+                            )
+                            .with_help("a header starts and ends with a line `%%%`"),
+                        );
+                        return modules;
+                    }
+                }
+                continue;
+            }
+            if word_at(self.text, pos).eq_ignore_ascii_case("MODULE") {
+                let (module, next) = self.module(pos);
+                modules.extend(module);
+                pos = next;
+                continue;
+            }
+            let tok = describe_token(self.text, pos);
+            self.diags.push(
+                Diagnostic::error(
+                    "E0104",
+                    self.span(pos, token_end(self.text, pos)),
+                    format!("expected `MODULE`, found {tok}"),
+                )
+                .with_help("declarations and routines must be inside `MODULE name ... ENDMODULE`"),
+            );
+            pos = self.skip_to_module(pos);
+        }
+        if modules.is_empty() && self.diags.iter().all(|d| !d.is_error()) {
+            self.diags.push(
+                Diagnostic::warning("W0102", self.span(0, 0), "the file contains no module")
+                    .with_help("a RAPID file holds `MODULE name ... ENDMODULE`"),
+            );
+        }
+        modules
+    }
+
+    /// Skips to the next `MODULE` keyword (or the end) after an error outside modules.
+    fn skip_to_module(&self, from: usize) -> usize {
+        let mut pos = token_end(self.text, from)
+            .max(from + 1)
+            .min(self.text.len());
+        while let Some((s, e)) = next_token(self.text, pos) {
+            if self.text[s..e].eq_ignore_ascii_case("MODULE") {
+                return s;
+            }
+            pos = e;
+        }
+        self.text.len()
+    }
+
+    fn module(&mut self, start: usize) -> (Option<Module>, usize) {
+        let text = self.text;
+        let (head, mut pos) = match RapidParser::parse(Rule::module_head, &text[start..]) {
+            Ok(mut pairs) => {
+                let pair = pairs.next().expect("module_head produces one pair");
+                let end = start + pair.as_span().end();
+                let mut b = Builder::new(self.file, start, &mut self.diags);
+                (Some(b.module_head(pair)), end)
+            }
+            Err(err) => {
+                let d = self.syntax_error(&err, start);
+                let err_pos = error_pos(&err) + start;
+                self.diags.push(d);
+                (None, line_end(text, err_pos))
+            }
+        };
+        let mut items = Vec::new();
+        let len = text.len();
+        loop {
+            pos = skip_trivia(text, pos);
+            if pos >= len {
+                if let Some((name, _)) = &head {
+                    let name: &Ident = name;
+                    self.diags.push(
+                        Diagnostic::error(
+                            "E0103",
+                            self.span(len, len),
+                            format!(
+                                "expected `ENDMODULE` for module `{}`, found end of file",
+                                name.name
+                            ),
+                        )
+                        .with_label(name.span, "module opened here")
+                        .with_help("close the module with `ENDMODULE`"),
+                    );
+                }
+                break;
+            }
+            let word = word_at(text, pos);
+            if word.eq_ignore_ascii_case("ENDMODULE") {
+                pos += word.len();
+                break;
+            }
+            if word.eq_ignore_ascii_case("MODULE") {
+                let name = head.as_ref().map_or("", |(n, _)| n.name.as_str());
+                self.diags.push(
+                    Diagnostic::error(
+                        "E0111",
+                        self.span(pos, pos + word.len()),
+                        format!("expected `ENDMODULE` for module `{name}`, found `{word}`"),
+                    )
+                    .with_help("close each module with `ENDMODULE` before the next `MODULE`"),
+                );
+                let module = head.map(|(name, attributes)| Module {
+                    span: self.span(start, pos),
+                    name,
+                    attributes,
+                    items,
+                });
+                return (module, pos);
+            }
+            match RapidParser::parse(Rule::items, &text[pos..]) {
+                Ok(mut pairs) => {
+                    let pair = pairs.next().expect("items produces one pair");
+                    let end = pos + pair.as_span().end();
+                    let mut b = Builder::new(self.file, pos, &mut self.diags);
+                    for item in pair.into_inner() {
+                        items.push(b.item(item));
+                    }
+                    if end > pos {
+                        pos = end;
+                        continue;
+                    }
+                    // No item parsed here: parse one alone to get its error.
+                    match RapidParser::parse(Rule::item, &text[pos..]) {
+                        Err(err) => {
+                            let err_pos = pos + error_pos(&err);
+                            let d = self.syntax_error(&err, pos);
+                            self.diags.push(d);
+                            pos = self.recover(pos, err_pos);
+                        }
+                        Ok(_) => {
+                            // `items` and `item` disagree only if pest did; skip a token to progress.
+                            pos = token_end(text, pos).max(pos + 1);
+                        }
+                    }
+                }
+                Err(err) => {
+                    let err_pos = pos + error_pos(&err);
+                    let d = self.syntax_error(&err, pos);
+                    self.diags.push(d);
+                    pos = self.recover(pos, err_pos);
+                }
+            }
+        }
+        let module = head.map(|(name, attributes)| Module {
+            span: self.span(start, pos),
+            name,
+            attributes,
+            items,
+        });
+        (module, pos)
+    }
+
+    /// Finds where to continue after an item starting at `start` failed at `err_pos`.
+    fn recover(&self, start: usize, err_pos: usize) -> usize {
+        let text = self.text;
+        let kind = item_kind(text, start);
+        let mut pos = err_pos.max(start);
+        let mut first = true;
+        while let Some((s, e)) = next_token(text, pos) {
+            let tok = &text[s..e];
+            let is = |k: &str| tok.eq_ignore_ascii_case(k);
+            let starts_item = is("PROC")
+                || is("FUNC")
+                || is("TRAP")
+                || is("MODULE")
+                || is("ENDMODULE")
+                || is("LOCAL")
+                || is("RECORD")
+                || is("ALIAS")
+                || (kind != ItemKind::Routine
+                    && (is("VAR") || is("PERS") || is("CONST") || is("TASK")));
+            // Stop before the start of another item, unless that is where the failed item began.
+            if starts_item && s > start && !(first && s == err_pos && s == start) {
+                return s;
+            }
+            match kind {
+                ItemKind::Routine if is("ENDPROC") || is("ENDFUNC") || is("ENDTRAP") => return e,
+                ItemKind::Record if is("ENDRECORD") => return e,
+                ItemKind::Data if tok == ";" => return e,
+                _ => {}
+            }
+            first = false;
+            pos = e;
+        }
+        text.len().max(start + 1).min(text.len())
+    }
+
+    /// Turns a pest error into an `E01xx` diagnostic phrased in RAPID terms.
+    fn syntax_error(&self, err: &pest::error::Error<Rule>, offset: usize) -> Diagnostic {
+        let text = self.text;
+        let pos = (offset + error_pos(err)).min(text.len());
+        let end = token_end(text, pos);
+        let span = self.span(pos, end);
+        let found = describe_token(text, pos);
+        if text[pos..].starts_with('"') {
+            let line = &text[pos + 1..line_end(text, pos)];
+            if !string_closes(line) {
+                return Diagnostic::error("E0102", span, "the string is not closed on this line")
+                    .with_help("close it with `\"`; write a quote inside a string as `\"\"`");
+            }
+        }
+        let expected = expected_list(err);
+        let word = word_at(text, pos);
+        if !word.is_empty() && is_keyword(word) && expected.first().is_some_and(|e| e == "a name") {
+            return Diagnostic::error(
+                "E0105",
+                span,
+                format!("expected {}, found {found}", join_alternatives(&expected)),
+            )
+            .with_help(format!(
+                "`{word}` is a reserved word in RAPID and cannot be used as a name"
+            ));
+        }
+        let mut d = Diagnostic::error(
+            "E0101",
+            span,
+            format!("expected {}, found {found}", join_alternatives(&expected)),
+        );
+        if expected.iter().any(|e| e == "`;`") {
+            d = d.with_help("every statement and declaration ends with `;`");
+        }
+        d
+    }
+}
+
+fn string_closes(rest_of_line: &str) -> bool {
+    let mut chars = rest_of_line.chars().peekable();
+    while let Some(c) = chars.next() {
+        if c == '"' {
+            if chars.peek() == Some(&'"') {
+                chars.next();
+            } else {
+                return true;
+            }
+        }
+    }
+    false
+}
+
+fn error_pos(err: &pest::error::Error<Rule>) -> usize {
+    match err.location {
+        pest::error::InputLocation::Pos(p) => p,
+        pest::error::InputLocation::Span((s, _)) => s,
+    }
+}
+
+/// Human names of what the grammar expected, in a fixed order, without duplicates.
+fn expected_list(err: &pest::error::Error<Rule>) -> Vec<String> {
+    let mut out: Vec<String> = Vec::new();
+    let mut push = |s: String| {
+        if !out.contains(&s) {
+            out.push(s);
+        }
+    };
+    if let pest::error::ErrorVariant::ParsingError { positives, .. } = &err.variant {
+        let mut names: Vec<(u8, String)> = positives.iter().filter_map(|r| rule_name(*r)).collect();
+        if let Some(attempts) = err.parse_attempts() {
+            for tok in attempts.expected_tokens() {
+                // The token type is not exported by pest; its display is the literal (upper case
+                // for case-insensitive ones), a range `a..b`, or BUILTIN_RULE.
+                let s = tok.to_string();
+                if s == "BUILTIN_RULE" || (s.len() > 2 && s.contains("..")) {
+                    continue;
+                }
+                let rank = match s.as_str() {
+                    ";" | "," | ")" | "]" | "}" | ":" | "|" => 3,
+                    ":=" => 4,
+                    "AND" | "OR" | "XOR" | "NOT" | "DIV" | "MOD" | "TRUE" | "FALSE" => continue,
+                    w if is_keyword(w) => 3,
+                    _ => continue,
+                };
+                names.push((rank, format!("`{s}`")));
+            }
+        }
+        names.sort_by(|a, b| a.0.cmp(&b.0).then_with(|| a.1.cmp(&b.1)));
+        for (_, n) in names {
+            push(n);
+        }
+    }
+    // Where a statement may start, the statement keywords and "a name" are part of "a statement".
+    if out.iter().any(|e| e == "a statement") {
+        const STMT_KW: &[&str] = &[
+            "`IF`",
+            "`FOR`",
+            "`WHILE`",
+            "`TEST`",
+            "`GOTO`",
+            "`RETURN`",
+            "`EXIT`",
+            "`RAISE`",
+            "`RETRY`",
+            "`TRYNEXT`",
+            "`CONNECT`",
+            "a name",
+        ];
+        out.retain(|e| !STMT_KW.contains(&e.as_str()));
+    }
+    if out.is_empty() {
+        out.push("valid RAPID syntax".to_owned());
+    }
+    out.truncate(5);
+    out
+}
+
+/// The user-facing name of a rule with its sort rank; `None` hides rules that only add noise.
+fn rule_name(rule: Rule) -> Option<(u8, String)> {
+    use Rule::*;
+    let s = |rank: u8, s: &str| Some((rank, s.to_owned()));
+    match rule {
+        ident | arg_name => s(1, "a name"),
+        expr | term | num | string | aggregate | paren | named | kw_true | kw_false => {
+            s(2, "an expression")
+        }
+        semi => s(3, "`;`"),
+        assign_op | init => s(4, "`:=`"),
+        colon => s(3, "`:`"),
+        op_add | op_sub | op_mul | op_div | op_intdiv | op_mod | op_le | op_ne | op_lt | op_ge
+        | op_gt | op_eq | op_and | op_or | op_xor => s(7, "an operator"),
+        item | data_decl | routine | record_decl | alias_decl => s(0, "a declaration or routine"),
+        routine_data => s(2, "a data declaration"),
+        if_stmt | for_stmt | while_stmt | test_stmt | goto_stmt | return_stmt | exit_stmt
+        | raise_stmt | retry_stmt | trynext_stmt | connect_stmt | label_stmt | assign_stmt
+        | call_stmt | block => s(2, "a statement"),
+        params => s(3, "`(`"),
+        param | param_group => s(2, "a parameter"),
+        arg_list | req_arg | opt_arg => s(4, "an argument"),
+        module_attr => s(
+            2,
+            "a module attribute (SYSMODULE, NOVIEW, NOSTEPIN, VIEWONLY, READONLY)",
+        ),
+        module_attrs => s(4, "`(`"),
+        test_case => s(2, "`CASE`"),
+        test_default => s(2, "`DEFAULT`"),
+        elseif_branch => s(2, "`ELSEIF`"),
+        else_branch => s(2, "`ELSE`"),
+        for_step => s(3, "`STEP`"),
+        backward_part => s(4, "`BACKWARD`"),
+        error_part => s(4, "`ERROR`"),
+        undo_part => s(4, "`UNDO`"),
+        dims | open_dims | errnos | field | index | call_args | late_callee | opt_mark | target
+        | cond_mark => None,
+        other => {
+            let name = format!("{other:?}");
+            name.strip_prefix("kw_")
+                .map(|k| (3, format!("`{}`", k.to_ascii_uppercase())))
+        }
+    }
+}
+
+fn join_alternatives(items: &[String]) -> String {
+    match items {
+        [] => String::new(),
+        [one] => one.clone(),
+        [init @ .., last] => format!("{} or {last}", init.join(", ")),
+    }
+}
+
+/// True for RAPID's reserved words.
+pub fn is_keyword(word: &str) -> bool {
+    const KEYWORDS: &[&str] = &[
+        "ALIAS",
+        "AND",
+        "BACKWARD",
+        "CASE",
+        "CONNECT",
+        "CONST",
+        "DEFAULT",
+        "DIV",
+        "DO",
+        "ELSE",
+        "ELSEIF",
+        "ENDFOR",
+        "ENDFUNC",
+        "ENDIF",
+        "ENDMODULE",
+        "ENDPROC",
+        "ENDRECORD",
+        "ENDTEST",
+        "ENDTRAP",
+        "ENDWHILE",
+        "ERROR",
+        "EXIT",
+        "FALSE",
+        "FOR",
+        "FROM",
+        "FUNC",
+        "GOTO",
+        "IF",
+        "INOUT",
+        "LOCAL",
+        "MOD",
+        "MODULE",
+        "NOSTEPIN",
+        "NOT",
+        "NOVIEW",
+        "OR",
+        "PERS",
+        "PROC",
+        "RAISE",
+        "READONLY",
+        "RECORD",
+        "RETRY",
+        "RETURN",
+        "STEP",
+        "SYSMODULE",
+        "TASK",
+        "TEST",
+        "THEN",
+        "TO",
+        "TRAP",
+        "TRUE",
+        "TRYNEXT",
+        "UNDO",
+        "VAR",
+        "VIEWONLY",
+        "WHILE",
+        "WITH",
+        "XOR",
+    ];
+    KEYWORDS.iter().any(|k| k.eq_ignore_ascii_case(word))
+}
+
+fn item_kind(text: &str, start: usize) -> ItemKind {
+    let mut pos = start;
+    while let Some((s, e)) = next_token(text, pos) {
+        let w = &text[s..e];
+        if w.eq_ignore_ascii_case("LOCAL") || w.eq_ignore_ascii_case("TASK") {
+            pos = e;
+            continue;
+        }
+        if ["PROC", "FUNC", "TRAP"]
+            .iter()
+            .any(|k| w.eq_ignore_ascii_case(k))
+        {
+            return ItemKind::Routine;
+        }
+        if w.eq_ignore_ascii_case("RECORD") {
+            return ItemKind::Record;
+        }
+        return ItemKind::Data;
+    }
+    ItemKind::Data
+}
+
+// ---------------------------------------------------------------- a tiny scanner for recovery
+
+fn is_ident_byte(b: u8) -> bool {
+    b.is_ascii_alphanumeric() || b == b'_'
+}
+
+/// Skips whitespace and `!` comments.
+pub(crate) fn skip_trivia(text: &str, mut pos: usize) -> usize {
+    let bytes = text.as_bytes();
+    while pos < bytes.len() {
+        match bytes[pos] {
+            b' ' | b'\t' | b'\r' | b'\n' | 0x0C => pos += 1,
+            b'!' => {
+                while pos < bytes.len() && bytes[pos] != b'\n' && bytes[pos] != b'\r' {
+                    pos += 1;
+                }
+            }
+            _ => break,
+        }
+    }
+    pos
+}
+
+/// The identifier-like word at `pos` (empty if none).
+fn word_at(text: &str, pos: usize) -> &str {
+    let bytes = text.as_bytes();
+    if pos >= bytes.len() || !bytes[pos].is_ascii_alphabetic() {
+        return "";
+    }
+    let mut end = pos;
+    while end < bytes.len() && is_ident_byte(bytes[end]) {
+        end += 1;
+    }
+    &text[pos..end]
+}
+
+/// The end of the token starting at `pos`: a word, a number, a string (to its end or the end of
+/// the line) or one character.
+fn token_end(text: &str, pos: usize) -> usize {
+    let bytes = text.as_bytes();
+    if pos >= bytes.len() {
+        return bytes.len();
+    }
+    let b = bytes[pos];
+    if is_ident_byte(b) {
+        let mut end = pos;
+        while end < bytes.len()
+            && (is_ident_byte(bytes[end]) || (b.is_ascii_digit() && bytes[end] == b'.'))
+        {
+            end += 1;
+        }
+        return end;
+    }
+    if b == b'"' {
+        let mut end = pos + 1;
+        while end < bytes.len() && bytes[end] != b'\n' && bytes[end] != b'\r' {
+            if bytes[end] == b'"' {
+                if bytes.get(end + 1) == Some(&b'"') {
+                    end += 2;
+                    continue;
+                }
+                return end + 1;
+            }
+            end += 1;
+        }
+        return end;
+    }
+    if bytes[pos..].starts_with(b":=")
+        || bytes[pos..].starts_with(b"<=")
+        || bytes[pos..].starts_with(b">=")
+        || bytes[pos..].starts_with(b"<>")
+    {
+        return pos + 2;
+    }
+    // One character (which may be several bytes).
+    let mut end = pos + 1;
+    while end < bytes.len() && !text.is_char_boundary(end) {
+        end += 1;
+    }
+    end
+}
+
+/// The next token at or after `pos`, skipping trivia: `(start, end)`.
+fn next_token(text: &str, pos: usize) -> Option<(usize, usize)> {
+    let s = skip_trivia(text, pos);
+    (s < text.len()).then(|| (s, token_end(text, s)))
+}
+
+fn line_end(text: &str, pos: usize) -> usize {
+    let pos = pos.min(text.len());
+    text[pos..]
+        .find(['\n', '\r'])
+        .map_or(text.len(), |i| pos + i)
+}
+
+/// How the token at `pos` is named in "found …".
+fn describe_token(text: &str, pos: usize) -> String {
+    if pos >= text.len() {
+        return "end of file".to_owned();
+    }
+    let bytes = text.as_bytes();
+    if matches!(bytes[pos], b'\n' | b'\r') {
+        return "end of line".to_owned();
+    }
+    let end = token_end(text, pos);
+    let tok = &text[pos..end];
+    let b = bytes[pos];
+    if b.is_ascii_alphabetic() {
+        if is_keyword(tok) {
+            format!("keyword `{}`", tok.to_ascii_uppercase())
+        } else {
+            format!("`{tok}`")
+        }
+    } else if b.is_ascii_digit() {
+        format!("number `{tok}`")
+    } else if b == b'"' {
+        let shown: String = tok.chars().take(30).collect();
+        if shown.len() < tok.len() {
+            format!("string `{shown}…`")
+        } else {
+            format!("string `{tok}`")
+        }
+    } else {
+        format!("`{tok}`")
+    }
+}
+
+// ---------------------------------------------------------------- AST builder
+
+struct Builder<'d> {
+    file: FileId,
+    offset: usize,
+    diags: &'d mut Vec<Diagnostic>,
+    depth: u32,
+}
+
+type P<'i> = Pair<'i, Rule>;
+
+impl<'d> Builder<'d> {
+    fn new(file: FileId, offset: usize, diags: &'d mut Vec<Diagnostic>) -> Self {
+        Self {
+            file,
+            offset,
+            diags,
+            depth: 0,
+        }
+    }
+
+    fn span(&self, pair: &P<'_>) -> Span {
+        let s = pair.as_span();
+        Span::new(self.file, self.offset + s.start(), self.offset + s.end())
+    }
+
+    fn ident(&self, pair: P<'_>) -> Ident {
+        Ident::new(pair.as_str(), self.span(&pair))
+    }
+
+    fn module_head(&mut self, pair: P<'_>) -> (Ident, Vec<ModuleAttr>) {
+        let mut name = None;
+        let mut attrs = Vec::new();
+        for p in pair.into_inner() {
+            match p.as_rule() {
+                Rule::ident => name = Some(self.ident(p)),
+                Rule::module_attrs => {
+                    for a in p.into_inner() {
+                        let span = self.span(&a);
+                        let kind = match a.into_inner().next().map(|k| k.as_rule()) {
+                            Some(Rule::kw_sysmodule) => ModuleAttrKind::SysModule,
+                            Some(Rule::kw_noview) => ModuleAttrKind::NoView,
+                            Some(Rule::kw_nostepin) => ModuleAttrKind::NoStepIn,
+                            Some(Rule::kw_viewonly) => ModuleAttrKind::ViewOnly,
+                            _ => ModuleAttrKind::ReadOnly,
+                        };
+                        attrs.push(ModuleAttr { kind, span });
+                    }
+                }
+                _ => {}
+            }
+        }
+        let name =
+            name.unwrap_or_else(|| Ident::new("", Span::new(self.file, self.offset, self.offset)));
+        (name, attrs)
+    }
+
+    fn item(&mut self, pair: P<'_>) -> Item {
+        let inner = pair.into_inner().next().expect("item has one child");
+        match inner.as_rule() {
+            Rule::data_decl => Item::Data(self.data_decl(inner)),
+            Rule::record_decl => Item::Record(self.record(inner)),
+            Rule::alias_decl => Item::Alias(self.alias(inner)),
+            _ => Item::Routine(self.routine(inner)),
+        }
+    }
+
+    fn data_decl(&mut self, pair: P<'_>) -> DataDecl {
+        let span = self.span(&pair);
+        let mut scope = Scope::Global;
+        let mut storage = Storage::Var;
+        let mut idents = Vec::with_capacity(2);
+        let mut dims = Vec::new();
+        let mut init = None;
+        for p in pair.into_inner() {
+            match p.as_rule() {
+                Rule::kw_local => scope = Scope::Local,
+                Rule::kw_task => scope = Scope::Task,
+                Rule::kw_var => storage = Storage::Var,
+                Rule::kw_pers => storage = Storage::Pers,
+                Rule::kw_const => storage = Storage::Const,
+                Rule::ident => idents.push(self.ident(p)),
+                Rule::dims => dims = self.dims(p),
+                Rule::init => {
+                    init = p.into_inner().nth(1).map(|e| self.expr(e));
+                }
+                _ => {}
+            }
+        }
+        let mut idents = idents.into_iter();
+        let type_name = idents.next().expect("grammar: type name");
+        let name = idents.next().expect("grammar: data name");
+        DataDecl {
+            scope,
+            storage,
+            type_name,
+            name,
+            dims,
+            init,
+            span,
+        }
+    }
+
+    fn dims(&mut self, pair: P<'_>) -> Vec<Expr> {
+        let span = self.span(&pair);
+        let dims: Vec<Expr> = pair.into_inner().map(|e| self.expr(e)).collect();
+        if dims.len() > 3 {
+            self.diags.push(
+                Diagnostic::error(
+                    "E0108",
+                    span,
+                    format!("an array has at most 3 dimensions, found {}", dims.len()),
+                )
+                .with_help("use a record or several arrays"),
+            );
+        }
+        dims
+    }
+
+    fn record(&mut self, pair: P<'_>) -> RecordDecl {
+        let span = self.span(&pair);
+        let mut local = false;
+        let mut name = None;
+        let mut fields = Vec::new();
+        for p in pair.into_inner() {
+            match p.as_rule() {
+                Rule::kw_local => local = true,
+                Rule::ident => name = Some(self.ident(p)),
+                Rule::record_field => {
+                    let fspan = self.span(&p);
+                    let mut it = p.into_inner().filter(|x| x.as_rule() == Rule::ident);
+                    let type_name = self.ident(it.next().expect("grammar: field type"));
+                    let fname = self.ident(it.next().expect("grammar: field name"));
+                    fields.push(RecordField {
+                        type_name,
+                        name: fname,
+                        span: fspan,
+                    });
+                }
+                _ => {}
+            }
+        }
+        RecordDecl {
+            local,
+            name: name.expect("grammar: record name"),
+            fields,
+            span,
+        }
+    }
+
+    fn alias(&mut self, pair: P<'_>) -> AliasDecl {
+        let span = self.span(&pair);
+        let mut local = false;
+        let mut idents = Vec::new();
+        for p in pair.into_inner() {
+            match p.as_rule() {
+                Rule::kw_local => local = true,
+                Rule::ident => idents.push(self.ident(p)),
+                _ => {}
+            }
+        }
+        let mut it = idents.into_iter();
+        AliasDecl {
+            local,
+            target: it.next().expect("grammar: alias type"),
+            name: it.next().expect("grammar: alias name"),
+            span,
+        }
+    }
+
+    fn routine(&mut self, pair: P<'_>) -> Routine {
+        let span = self.span(&pair);
+        let mut local = false;
+        let mut def = None;
+        for p in pair.into_inner() {
+            match p.as_rule() {
+                Rule::kw_local => local = true,
+                _ => def = Some(p),
+            }
+        }
+        let def = def.expect("grammar: routine definition");
+        let def_rule = def.as_rule();
+        let mut idents = Vec::new();
+        let mut params = Vec::new();
+        let mut data = Vec::new();
+        let mut body = Vec::new();
+        let mut backward = None;
+        let mut error = None;
+        let mut undo = None;
+        for p in def.into_inner() {
+            match p.as_rule() {
+                Rule::ident => idents.push(self.ident(p)),
+                Rule::params => params = self.params(p),
+                Rule::routine_data => data.push(self.data_decl(p)),
+                Rule::block => body = self.block(p),
+                Rule::backward_part => {
+                    backward = p
+                        .into_inner()
+                        .find(|x| x.as_rule() == Rule::block)
+                        .map(|b| self.block(b));
+                }
+                Rule::undo_part => {
+                    undo = p
+                        .into_inner()
+                        .find(|x| x.as_rule() == Rule::block)
+                        .map(|b| self.block(b));
+                }
+                Rule::error_part => {
+                    let espan = self.span(&p);
+                    let mut errnos = None;
+                    let mut ebody = Vec::new();
+                    for q in p.into_inner() {
+                        match q.as_rule() {
+                            Rule::errnos => {
+                                errnos = Some(q.into_inner().map(|e| self.expr(e)).collect())
+                            }
+                            Rule::block => ebody = self.block(q),
+                            _ => {}
+                        }
+                    }
+                    error = Some(ErrorHandler {
+                        errnos,
+                        body: ebody,
+                        span: espan,
+                    });
+                }
+                _ => {}
+            }
+        }
+        let mut idents = idents.into_iter();
+        let (kind, name) = match def_rule {
+            Rule::func_def => {
+                let return_type = idents.next().expect("grammar: return type");
+                (
+                    RoutineKind::Func { return_type },
+                    idents.next().expect("grammar: name"),
+                )
+            }
+            Rule::trap_def => (RoutineKind::Trap, idents.next().expect("grammar: name")),
+            _ => (RoutineKind::Proc, idents.next().expect("grammar: name")),
+        };
+        Routine {
+            local,
+            kind,
+            name,
+            params,
+            data,
+            body,
+            backward,
+            error,
+            undo,
+            span,
+        }
+    }
+
+    fn params(&mut self, pair: P<'_>) -> Vec<ParamGroup> {
+        let mut groups = Vec::new();
+        for g in pair.into_inner() {
+            let gspan = self.span(&g);
+            let mut alternatives: Vec<Param> = g.into_inner().map(|p| self.param(p)).collect();
+            // Alternatives (`\a | b`) are optional by nature, whether or not each one has a `\`.
+            if alternatives.len() > 1 {
+                for a in &mut alternatives {
+                    a.optional = true;
+                }
+            }
+            groups.push(ParamGroup {
+                alternatives,
+                span: gspan,
+            });
+        }
+        groups
+    }
+
+    fn param(&mut self, pair: P<'_>) -> Param {
+        let span = self.span(&pair);
+        let mut optional = false;
+        let mut mode = ParamMode::In;
+        let mut idents = Vec::with_capacity(2);
+        let mut open_dims = 0u8;
+        for p in pair.into_inner() {
+            match p.as_rule() {
+                Rule::opt_mark => optional = true,
+                Rule::kw_inout => mode = ParamMode::InOut,
+                Rule::kw_var => mode = ParamMode::Var,
+                Rule::kw_pers => mode = ParamMode::Pers,
+                Rule::ident => idents.push(self.ident(p)),
+                Rule::open_dims => {
+                    let n = p.as_str().bytes().filter(|&b| b == b'*').count();
+                    if n > 3 {
+                        self.diags.push(Diagnostic::error(
+                            "E0108",
+                            self.span(&p),
+                            format!("an array has at most 3 dimensions, found {n}"),
+                        ));
+                    }
+                    open_dims = n.min(3) as u8;
+                }
+                _ => {}
+            }
+        }
+        let mut it = idents.into_iter();
+        Param {
+            optional,
+            mode,
+            type_name: it.next().expect("grammar: parameter type"),
+            name: it.next().expect("grammar: parameter name"),
+            open_dims,
+            span,
+        }
+    }
+
+    fn enter(&mut self, span: Span) -> bool {
+        self.depth += 1;
+        if self.depth == MAX_DEPTH + 1 {
+            self.diags.push(
+                Diagnostic::error(
+                    "E0109",
+                    span,
+                    format!("nesting deeper than {MAX_DEPTH} levels"),
+                )
+                .with_help("split the expression or the statement into smaller parts"),
+            );
+        }
+        self.depth <= MAX_DEPTH
+    }
+
+    fn block(&mut self, pair: P<'_>) -> Vec<Stmt> {
+        pair.into_inner().map(|s| self.stmt(s)).collect()
+    }
+
+    fn stmt(&mut self, pair: P<'_>) -> Stmt {
+        let span = self.span(&pair);
+        if !self.enter(span) {
+            self.depth -= 1;
+            return Stmt {
+                kind: StmtKind::Exit,
+                span,
+            };
+        }
+        let rule = pair.as_rule();
+        let mut inner = pair.into_inner().filter(|p| {
+            !matches!(
+                p.as_rule(),
+                Rule::semi
+                    | Rule::colon
+                    | Rule::assign_op
+                    | Rule::kw_then
+                    | Rule::kw_do
+                    | Rule::kw_from
+                    | Rule::kw_to
+            )
+        });
+        let kind = match rule {
+            Rule::assign_stmt => {
+                let target = self.target(inner.next().expect("grammar: target"));
+                let value = self.expr(inner.next().expect("grammar: value"));
+                StmtKind::Assign { target, value }
+            }
+            Rule::call_stmt => {
+                let c = inner.next().expect("grammar: callee");
+                let callee = if c.as_rule() == Rule::late_callee {
+                    Callee::Late(self.expr(c.into_inner().next().expect("grammar: late expr")))
+                } else {
+                    Callee::Name(self.ident(c))
+                };
+                let args = inner.next().map(|a| self.args(a)).unwrap_or_default();
+                StmtKind::Call { callee, args }
+            }
+            Rule::if_stmt => {
+                inner.next(); // IF
+                let cond_pair = inner.next().expect("grammar: condition");
+                let next = inner.next().expect("grammar: IF continues");
+                if next.as_rule() == Rule::block {
+                    let first_span = span;
+                    let cond = self.expr(cond_pair);
+                    let mut branches = vec![CondBranch {
+                        cond,
+                        body: self.block(next),
+                        span: first_span,
+                    }];
+                    let mut otherwise = None;
+                    for p in inner {
+                        match p.as_rule() {
+                            Rule::elseif_branch => {
+                                let bspan = self.span(&p);
+                                let mut it = p
+                                    .into_inner()
+                                    .filter(|x| matches!(x.as_rule(), Rule::expr | Rule::block));
+                                let cond = self.expr(it.next().expect("grammar: ELSEIF condition"));
+                                let body = self.block(it.next().expect("grammar: ELSEIF block"));
+                                branches.push(CondBranch {
+                                    cond,
+                                    body,
+                                    span: bspan,
+                                });
+                            }
+                            Rule::else_branch => {
+                                otherwise = p
+                                    .into_inner()
+                                    .find(|x| x.as_rule() == Rule::block)
+                                    .map(|b| self.block(b));
+                            }
+                            _ => {}
+                        }
+                    }
+                    StmtKind::If {
+                        branches,
+                        otherwise,
+                    }
+                } else {
+                    let cond = self.expr(cond_pair);
+                    let stmt = Box::new(self.stmt(next));
+                    StmtKind::CompactIf { cond, stmt }
+                }
+            }
+            Rule::for_stmt => {
+                inner.next(); // FOR
+                let var = self.ident(inner.next().expect("grammar: FOR variable"));
+                let from = self.expr(inner.next().expect("grammar: FROM"));
+                let to = self.expr(inner.next().expect("grammar: TO"));
+                let mut step = None;
+                let mut body = Vec::new();
+                for p in inner {
+                    match p.as_rule() {
+                        Rule::for_step => step = p.into_inner().nth(1).map(|e| self.expr(e)),
+                        Rule::block => body = self.block(p),
+                        _ => {}
+                    }
+                }
+                StmtKind::For {
+                    var,
+                    from,
+                    to,
+                    step,
+                    body,
+                }
+            }
+            Rule::while_stmt => {
+                inner.next(); // WHILE
+                let cond = self.expr(inner.next().expect("grammar: WHILE condition"));
+                let body = inner
+                    .find(|p| p.as_rule() == Rule::block)
+                    .map(|b| self.block(b))
+                    .unwrap_or_default();
+                StmtKind::While { cond, body }
+            }
+            Rule::test_stmt => {
+                inner.next(); // TEST
+                let subject = self.expr(inner.next().expect("grammar: TEST subject"));
+                let mut cases = Vec::new();
+                let mut default = None;
+                for p in inner {
+                    match p.as_rule() {
+                        Rule::test_case => {
+                            let cspan = self.span(&p);
+                            let mut values = Vec::new();
+                            let mut body = Vec::new();
+                            for q in p.into_inner() {
+                                match q.as_rule() {
+                                    Rule::expr => values.push(self.expr(q)),
+                                    Rule::block => body = self.block(q),
+                                    _ => {}
+                                }
+                            }
+                            cases.push(TestCase {
+                                values,
+                                body,
+                                span: cspan,
+                            });
+                        }
+                        Rule::test_default => {
+                            default = p
+                                .into_inner()
+                                .find(|x| x.as_rule() == Rule::block)
+                                .map(|b| self.block(b));
+                        }
+                        _ => {}
+                    }
+                }
+                StmtKind::Test {
+                    subject,
+                    cases,
+                    default,
+                }
+            }
+            Rule::label_stmt => StmtKind::Label(self.ident(inner.next().expect("grammar: label"))),
+            Rule::goto_stmt => {
+                StmtKind::Goto(self.ident(inner.nth(1).expect("grammar: GOTO label")))
+            }
+            Rule::return_stmt => StmtKind::Return(inner.nth(1).map(|e| self.expr(e))),
+            Rule::raise_stmt => StmtKind::Raise(inner.nth(1).map(|e| self.expr(e))),
+            Rule::exit_stmt => StmtKind::Exit,
+            Rule::retry_stmt => StmtKind::Retry,
+            Rule::trynext_stmt => StmtKind::TryNext,
+            Rule::connect_stmt => {
+                inner.next(); // CONNECT
+                let interrupt = self.target(inner.next().expect("grammar: CONNECT target"));
+                let trap = inner
+                    .find(|p| p.as_rule() == Rule::ident)
+                    .map(|t| self.ident(t))
+                    .expect("grammar: trap name");
+                StmtKind::Connect { interrupt, trap }
+            }
+            other => unreachable!("grammar: unexpected statement rule {other:?}"),
+        };
+        self.depth -= 1;
+        Stmt { kind, span }
+    }
+
+    /// An assignment or CONNECT target: a name with components and elements.
+    fn target(&mut self, pair: P<'_>) -> Expr {
+        let mut it = pair.into_inner();
+        let first = it.next().expect("grammar: target name");
+        let ident = self.ident(first);
+        let base = Expr {
+            span: ident.span,
+            kind: ExprKind::Name(ident),
+        };
+        self.postfix(base, it)
+    }
+
+    fn postfix<'i>(&mut self, mut base: Expr, rest: impl Iterator<Item = P<'i>>) -> Expr {
+        for p in rest {
+            let span = base.span.to(self.span(&p));
+            match p.as_rule() {
+                Rule::field => {
+                    let field = self.ident(p.into_inner().next().expect("grammar: field name"));
+                    base = Expr {
+                        kind: ExprKind::Field {
+                            base: Box::new(base),
+                            field,
+                        },
+                        span,
+                    };
+                }
+                Rule::index => {
+                    let indices = p.into_inner().map(|e| self.expr(e)).collect();
+                    base = Expr {
+                        kind: ExprKind::Index {
+                            base: Box::new(base),
+                            indices,
+                        },
+                        span,
+                    };
+                }
+                _ => {}
+            }
+        }
+        base
+    }
+
+    fn args(&mut self, pair: P<'_>) -> Vec<Arg> {
+        let mut out = Vec::new();
+        for a in pair.into_inner() {
+            let span = self.span(&a);
+            let kind = match a.as_rule() {
+                Rule::opt_arg => {
+                    let mut it = a.into_inner();
+                    let name = self.ident(it.next().expect("grammar: optional name"));
+                    match it.next().map(|p| p.as_rule()) {
+                        Some(Rule::assign_op) => ArgKind::Optional {
+                            name,
+                            value: it.next().map(|e| self.expr(e)),
+                        },
+                        Some(Rule::cond_mark) => ArgKind::Conditional {
+                            name,
+                            param: self.ident(it.next().expect("grammar: conditional parameter")),
+                        },
+                        _ => ArgKind::Optional { name, value: None },
+                    }
+                }
+                _ => {
+                    let mut name = None;
+                    let mut value = None;
+                    for p in a.into_inner() {
+                        match p.as_rule() {
+                            Rule::arg_name => {
+                                name = p.into_inner().next().map(|i| self.ident(i));
+                            }
+                            Rule::expr => value = Some(self.expr(p)),
+                            _ => {}
+                        }
+                    }
+                    ArgKind::Required {
+                        name,
+                        value: value.expect("grammar: argument value"),
+                    }
+                }
+            };
+            out.push(Arg { kind, span });
+        }
+        out
+    }
+
+    fn expr(&mut self, pair: P<'_>) -> Expr {
+        let span = self.span(&pair);
+        if !self.enter(span) {
+            self.depth -= 1;
+            return Expr {
+                kind: ExprKind::Num(0.0),
+                span,
+            };
+        }
+        let file = self.file;
+        let offset = self.offset;
+        let op_span = move |p: &P<'_>| {
+            let s = p.as_span();
+            Span::new(file, offset + s.start(), offset + s.end())
+        };
+        let e = PRATT
+            .map_primary(|p| self.term(p))
+            .map_prefix(|op, rhs| {
+                let unary = match op.as_rule() {
+                    Rule::op_neg => UnaryOp::Neg,
+                    Rule::op_pos => UnaryOp::Plus,
+                    _ => UnaryOp::Not,
+                };
+                Expr {
+                    span: op_span(&op).to(rhs.span),
+                    kind: ExprKind::Unary {
+                        op: unary,
+                        operand: Box::new(rhs),
+                    },
+                }
+            })
+            .map_infix(|lhs, op, rhs| {
+                let bin = match op.as_rule() {
+                    Rule::op_add => BinaryOp::Add,
+                    Rule::op_sub => BinaryOp::Sub,
+                    Rule::op_mul => BinaryOp::Mul,
+                    Rule::op_div => BinaryOp::Div,
+                    Rule::op_intdiv => BinaryOp::IntDiv,
+                    Rule::op_mod => BinaryOp::Mod,
+                    Rule::op_lt => BinaryOp::Lt,
+                    Rule::op_le => BinaryOp::Le,
+                    Rule::op_eq => BinaryOp::Eq,
+                    Rule::op_ne => BinaryOp::Ne,
+                    Rule::op_ge => BinaryOp::Ge,
+                    Rule::op_gt => BinaryOp::Gt,
+                    Rule::op_and => BinaryOp::And,
+                    Rule::op_or => BinaryOp::Or,
+                    _ => BinaryOp::Xor,
+                };
+                Expr {
+                    span: lhs.span.to(rhs.span),
+                    kind: ExprKind::Binary {
+                        op: bin,
+                        lhs: Box::new(lhs),
+                        rhs: Box::new(rhs),
+                    },
+                }
+            })
+            .parse(pair.into_inner());
+        self.depth -= 1;
+        e
+    }
+
+    fn term(&mut self, pair: P<'_>) -> Expr {
+        let mut it = pair.into_inner();
+        let atom = it.next().expect("grammar: atom");
+        let base = self.atom(atom);
+        self.postfix(base, it)
+    }
+
+    fn atom(&mut self, pair: P<'_>) -> Expr {
+        let span = self.span(&pair);
+        let kind = match pair.as_rule() {
+            Rule::num => ExprKind::Num(self.number(pair.as_str(), span)),
+            Rule::string => ExprKind::Str(self.string(pair.as_str(), span)),
+            Rule::kw_true => ExprKind::Bool(true),
+            Rule::kw_false => ExprKind::Bool(false),
+            Rule::aggregate => {
+                ExprKind::Aggregate(pair.into_inner().map(|e| self.expr(e)).collect())
+            }
+            Rule::paren => {
+                let inner = pair
+                    .into_inner()
+                    .next()
+                    .expect("grammar: parenthesised expression");
+                // Parentheses only group; the tree keeps the inner expression with the outer span.
+                let e = self.expr(inner);
+                return Expr { kind: e.kind, span };
+            }
+            _ => {
+                let mut it = pair.into_inner();
+                let name = self.ident(it.next().expect("grammar: name"));
+                match it.next() {
+                    Some(call) => {
+                        let args = call
+                            .into_inner()
+                            .next()
+                            .map(|a| self.args(a))
+                            .unwrap_or_default();
+                        ExprKind::Call { name, args }
+                    }
+                    None => ExprKind::Name(name),
+                }
+            }
+        };
+        Expr { kind, span }
+    }
+
+    fn number(&mut self, text: &str, span: Span) -> f64 {
+        let radix = match text.get(..2) {
+            Some("0x" | "0X") => 16,
+            Some("0b" | "0B") => 2,
+            Some("0o" | "0O") => 8,
+            _ => 10,
+        };
+        let value = if radix == 10 {
+            text.parse::<f64>().ok()
+        } else {
+            u64::from_str_radix(&text[2..], radix)
+                .ok()
+                .map(|v| v as f64)
+        };
+        match value {
+            Some(v) if v.is_finite() => v,
+            _ => {
+                self.diags.push(
+                    Diagnostic::error(
+                        "E0106",
+                        span,
+                        format!("the number `{text}` is out of range"),
+                    )
+                    .with_help(
+                        "num is a 32-bit float and dnum a 64-bit float; write a smaller value",
+                    ),
+                );
+                0.0
+            }
+        }
+    }
+
+    /// Decodes a string literal (with its quotes): `""` is a quote, `\\` a backslash and `\hh` the
+    /// character with hexadecimal code hh (ISO-8859-1).
+    fn string(&mut self, lit: &str, span: Span) -> String {
+        let body = &lit[1..lit.len() - 1];
+        let mut out = String::with_capacity(body.len());
+        let mut chars = body.char_indices().peekable();
+        while let Some((i, c)) = chars.next() {
+            match c {
+                '"' => {
+                    // The grammar only lets doubled quotes through.
+                    chars.next();
+                    out.push('"');
+                }
+                '\\' => {
+                    if chars.peek().map(|&(_, c)| c) == Some('\\') {
+                        chars.next();
+                        out.push('\\');
+                        continue;
+                    }
+                    let hex = body
+                        .get(i + 1..i + 3)
+                        .filter(|h| h.bytes().all(|b| b.is_ascii_hexdigit()));
+                    match hex.and_then(|h| u8::from_str_radix(h, 16).ok()) {
+                        Some(code) => {
+                            chars.next();
+                            chars.next();
+                            out.push(char::from(code));
+                        }
+                        None => {
+                            let at = span.start as usize + 1 + i;
+                            self.diags.push(
+                                Diagnostic::error(
+                                    "E0107",
+                                    Span::new(span.file, at, at + 1),
+                                    "invalid escape in string: a backslash must be followed by `\\` or two hexadecimal digits",
+                                )
+                                .with_help("write a backslash as `\\\\`"),
+                            );
+                            out.push('\\');
+                        }
+                    }
+                }
+                c => out.push(c),
+            }
+        }
+        if out.chars().count() > 80 {
+            self.diags.push(
+                Diagnostic::warning(
+                    "W0101",
+                    span,
+                    format!(
+                        "the string has {} characters; RAPID strings hold at most 80",
+                        out.chars().count()
+                    ),
+                )
+                .with_help("the controller raises ERR_STRTOOLNG for longer strings"),
+            );
+        }
+        out
+    }
+}
