@@ -442,7 +442,7 @@ mod tests {
         assert_eq!(f.line_col(0), LineCol { line: 1, col: 1 });
         assert_eq!(f.line_col(4), LineCol { line: 2, col: 1 });
         assert_eq!(f.line_col(6), LineCol { line: 2, col: 2 });
-        assert_eq!(f.line_col(9), LineCol { line: 3, col: 1 });
+        assert_eq!(f.line_col(8), LineCol { line: 3, col: 1 });
         assert_eq!(f.line_col(99), LineCol { line: 3, col: 2 });
         assert_eq!(f.line_text(1), "ab");
         assert_eq!(f.line_text(2), "üx");
