@@ -3,3 +3,5 @@
 pub mod ast;
 pub mod check;
 pub mod diag;
+pub mod parser;
+pub mod source;
