@@ -10,6 +10,7 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 use crate::rapid::ast::Item;
+use crate::rapid::check::{CheckOptions, PackPolicy, check_loaded};
 use crate::rapid::diag::{self, Diagnostic};
 use crate::rapid::parser::{LoadedUnit, parse_sources};
 use crate::rapid::source::{SourceMap, load_paths};
@@ -25,6 +26,10 @@ pub struct CheckArgs {
     /// Stop after parsing; for single modules that reference names defined elsewhere.
     #[arg(long)]
     pub syntax_only: bool,
+    /// Allow only these option packages (socket, multitasking, egm...); by default every package
+    /// is allowed and each one used gives a warning. May be repeated.
+    #[arg(long = "pack", value_name = "PACK")]
+    pub packs: Vec<String>,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
@@ -100,18 +105,30 @@ fn plural(n: usize, word: &str) -> String {
 }
 
 /// Whether `check_paths` runs the name and type checker after parsing.
-const CHECKER_AVAILABLE: bool = false;
+const CHECKER_AVAILABLE: bool = true;
+
+/// Loads, parses and (unless `syntax_only`) checks the paths with the default checker options.
+pub fn check_paths(paths: &[PathBuf], syntax_only: bool) -> CheckReport {
+    check_paths_with(paths, syntax_only, &CheckOptions::default())
+}
 
 /// Loads, parses and (unless `syntax_only`) checks the paths.
-pub fn check_paths(paths: &[PathBuf], syntax_only: bool) -> CheckReport {
+pub fn check_paths_with(paths: &[PathBuf], syntax_only: bool, opts: &CheckOptions) -> CheckReport {
     let (map, mut diagnostics) = load_paths(paths);
     let io_problem = diagnostics
         .iter()
         .any(|d| d.code == "E0001" || d.code == "E0004");
     let (units, parse_diags) = parse_sources(&map);
     diagnostics.extend(parse_diags);
-    // The checker (names, types, signatures) hooks in here once it lands; until then only the
-    // syntax is checked and `run` says so.
+    if !syntax_only {
+        // Routines with syntax errors are missing from the tree; a missing `main` would be noise.
+        let mut opts = opts.clone();
+        if diagnostics.iter().any(|d| d.is_error()) {
+            opts.require_main = false;
+        }
+        let (_program, check_diags) = check_loaded(&units, &opts);
+        diagnostics.extend(check_diags);
+    }
     diag::sort(&mut diagnostics);
     CheckReport {
         map,
@@ -124,7 +141,15 @@ pub fn check_paths(paths: &[PathBuf], syntax_only: bool) -> CheckReport {
 }
 
 pub fn run(args: CheckArgs) -> ExitCode {
-    let report = check_paths(&args.paths, args.syntax_only);
+    let opts = CheckOptions {
+        packs: if args.packs.is_empty() {
+            PackPolicy::Auto
+        } else {
+            PackPolicy::Only(args.packs.clone())
+        },
+        ..CheckOptions::default()
+    };
+    let report = check_paths_with(&args.paths, args.syntax_only, &opts);
     if !args.syntax_only && report.syntax_only {
         eprintln!(
             "note: the name and type checker is not available yet; only the syntax was checked"

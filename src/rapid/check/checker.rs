@@ -1,12 +1,17 @@
 //! The checker proper: collects declarations per task, then checks every initialiser, routine body,
 //! expression and call. Linear in the size of the program; lookups do not allocate.
 
-use super::builtins::{BuiltinTable, Mode, ParamGroup, ParamSig, ParamType, PredefStorage, RoutineClass, Signature};
-use super::names::{suggest, NameMap};
+use super::builtins::{
+    BuiltinTable, Mode, ParamGroup, ParamSig, ParamType, PredefStorage, RoutineClass, Signature,
+};
+use super::names::{NameMap, suggest};
 use super::program::*;
-use super::types::{Known, Ty, TypeDef, TypeId, TypeKind, TypeTable, ValueClass, Field};
+use super::types::{Field, Known, Ty, TypeDef, TypeId, TypeKind, TypeTable, ValueClass};
 use super::{CheckOptions, PackPolicy, TaskInput};
-use crate::rapid::ast::{self, ArgKind, BinaryOp, Callee, Expr, ExprKind, Ident, Item, Span, Stmt, StmtKind, Storage, UnaryOp};
+use crate::rapid::ast::{
+    self, ArgKind, BinaryOp, Callee, Expr, ExprKind, Ident, Item, Span, Stmt, StmtKind, Storage,
+    UnaryOp,
+};
 use crate::rapid::diag::Diagnostic;
 
 /// What a data reference's root is, for assignment and argument-mode rules.
@@ -125,7 +130,8 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
             .unwrap_or_else(|| pack.to_string());
         if enabled {
             if !self.packs_used.iter().any(|(p, _, _)| p == pack) {
-                self.packs_used.push((pack.to_string(), span, what.to_string()));
+                self.packs_used
+                    .push((pack.to_string(), span, what.to_string()));
             }
             true
         } else {
@@ -138,7 +144,9 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
                 Diagnostic::error(
                     "E0211",
                     span,
-                    format!("`{what}` is part of the option package `{title}`, which is not enabled"),
+                    format!(
+                        "`{what}` is part of the option package `{title}`, which is not enabled"
+                    ),
                 )
                 .with_help(format!(
                     "enable the package with `--pack {pack}`; a real controller needs {enable}"
@@ -162,7 +170,11 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
             }
             return id;
         }
-        let mut d = Diagnostic::error("E0204", name.span, format!("unknown data type `{}`", name.name));
+        let mut d = Diagnostic::error(
+            "E0204",
+            name.span,
+            format!("unknown data type `{}`", name.name),
+        );
         let names: Vec<&str> = self.types.names().collect();
         if let Some(s) = suggest(&name.key(), names) {
             d = d.with_help(format!("did you mean `{s}`?"));
@@ -176,13 +188,17 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
     pub(super) fn collect(&mut self, task: &TaskInput<'_>) {
         // Modules first so that module indices are known.
         let mut module_names: NameMap<Span> = NameMap::default();
-        for (ui, unit) in task.units.iter().enumerate() {
+        for (ui, unit) in task.units.iter().copied().enumerate() {
             for (mi, m) in unit.modules.iter().enumerate() {
                 if let Err(first) = module_names.insert_new(&m.name.name, m.name.span) {
                     let first = *first;
                     self.emit(
-                        Diagnostic::error("E0205", m.name.span, format!("module `{}` is declared twice in the task", m.name.name))
-                            .with_label(first, "first declared here"),
+                        Diagnostic::error(
+                            "E0205",
+                            m.name.span,
+                            format!("module `{}` is declared twice in the task", m.name.name),
+                        )
+                        .with_label(first, "first declared here"),
                     );
                 }
                 self.modules.push(ModuleInfo {
@@ -199,7 +215,7 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
         // Types: register names, then fill in structure.
         let mut pending_types = Vec::new();
         let mut midx = 0;
-        for unit in task.units {
+        for unit in task.units.iter().copied() {
             for m in &unit.modules {
                 for item in &m.items {
                     let (local, name, span) = match item {
@@ -241,9 +257,19 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
                     for f in &r.fields {
                         let ty = self.resolve_type(midx, &f.type_name);
                         if fields.iter().any(|x| f.name.eq_name(&x.name)) {
-                            self.emit(Diagnostic::error("E0205", f.name.span, format!("component `{}` is declared twice in record `{}`", f.name.name, r.name.name)));
+                            self.emit(Diagnostic::error(
+                                "E0205",
+                                f.name.span,
+                                format!(
+                                    "component `{}` is declared twice in record `{}`",
+                                    f.name.name, r.name.name
+                                ),
+                            ));
                         }
-                        fields.push(Field { name: f.name.name.clone(), ty });
+                        fields.push(Field {
+                            name: f.name.name.clone(),
+                            ty,
+                        });
                     }
                     TypeKind::Record(fields)
                 }
@@ -262,7 +288,7 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
         }
         // Data and routines.
         let mut midx = 0;
-        for (ui, unit) in task.units.iter().enumerate() {
+        for (ui, unit) in task.units.iter().copied().enumerate() {
             for (mi, m) in unit.modules.iter().enumerate() {
                 for (ii, item) in m.items.iter().enumerate() {
                     match item {
@@ -277,15 +303,28 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
     }
 
     fn dup_type(&mut self, name: &Ident) {
-        self.emit(Diagnostic::error("E0205", name.span, format!("type `{}` is declared twice", name.name)));
+        self.emit(Diagnostic::error(
+            "E0205",
+            name.span,
+            format!("type `{}` is declared twice", name.name),
+        ));
     }
 
     fn dup_type_at(&mut self, name: &Ident, old: TypeId) {
         let def = self.types.get(old);
-        let mut d = Diagnostic::error("E0205", name.span, format!("type `{}` is declared twice", name.name));
+        let mut d = Diagnostic::error(
+            "E0205",
+            name.span,
+            format!("type `{}` is declared twice", name.name),
+        );
         match def.decl {
             Some(first) => d = d.with_label(first, "first declared here"),
-            None => d = d.with_help(format!("`{}` is a built-in type; choose another name", def.name)),
+            None => {
+                d = d.with_help(format!(
+                    "`{}` is a built-in type; choose another name",
+                    def.name
+                ))
+            }
         }
         self.emit(d);
     }
@@ -309,8 +348,12 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
         if let Some(s) = clash {
             let span = first(self, s);
             self.emit(
-                Diagnostic::error("E0205", name.span, format!("`{}` is declared twice", name.name))
-                    .with_label(span, "first declared here"),
+                Diagnostic::error(
+                    "E0205",
+                    name.span,
+                    format!("`{}` is declared twice", name.name),
+                )
+                .with_label(span, "first declared here"),
             );
             return;
         }
@@ -333,7 +376,10 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
         let id = DataId(self.data.len() as u32);
         self.data.push(DataSym {
             name: d.name.name.clone(),
-            ty: Ty { id: ty, dims: d.dims.len() as u8 },
+            ty: Ty {
+                id: ty,
+                dims: d.dims.len() as u8,
+            },
             storage: d.storage,
             module,
             local: d.scope == ast::Scope::Local,
@@ -341,7 +387,12 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
             has_init: d.init.is_some(),
             decl: d.name.span,
         });
-        self.declare(module, d.scope == ast::Scope::Local, &d.name, Symbol::Data(id));
+        self.declare(
+            module,
+            d.scope == ast::Scope::Local,
+            &d.name,
+            Symbol::Data(id),
+        );
     }
 
     fn param_sig(&mut self, module: usize, p: &ast::Param) -> ParamSig {
@@ -365,12 +416,19 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
     fn collect_routine(&mut self, module: usize, r: &ast::Routine, item: (usize, usize, usize)) {
         let (kind, returns) = match &r.kind {
             ast::RoutineKind::Proc => (RoutineKind::Proc, None),
-            ast::RoutineKind::Func { return_type } => (RoutineKind::Func, Some(self.resolve_type(module, return_type))),
+            ast::RoutineKind::Func { return_type } => (
+                RoutineKind::Func,
+                Some(self.resolve_type(module, return_type)),
+            ),
             ast::RoutineKind::Trap => (RoutineKind::Trap, None),
         };
         let mut params = Vec::new();
         for g in &r.params {
-            let alternatives = g.alternatives.iter().map(|p| self.param_sig(module, p)).collect();
+            let alternatives = g
+                .alternatives
+                .iter()
+                .map(|p| self.param_sig(module, p))
+                .collect();
             params.push(ParamGroup { alternatives });
         }
         let id = RoutineId(self.routines.len() as u32);
@@ -379,7 +437,11 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
             kind,
             sig: Signature {
                 name: r.name.name.clone(),
-                class: if kind == RoutineKind::Func { RoutineClass::Function } else { RoutineClass::Instruction },
+                class: if kind == RoutineKind::Func {
+                    RoutineClass::Function
+                } else {
+                    RoutineClass::Instruction
+                },
                 params,
                 returns,
                 pack: String::new(),
@@ -396,9 +458,12 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
 
     pub(super) fn check_bodies(&mut self, task: &TaskInput<'_>) {
         let mut midx = 0;
-        for unit in task.units {
+        for unit in task.units.iter().copied() {
             for m in &unit.modules {
-                let mut cx = Cx { module: midx, routine: None };
+                let mut cx = Cx {
+                    module: midx,
+                    routine: None,
+                };
                 for item in &m.items {
                     match item {
                         Item::Data(d) => self.check_decl(&mut cx, d, true),
@@ -411,54 +476,152 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
         }
     }
 
+    /// A type lookup for names already resolved (and reported) during collection.
+    fn resolve_type_quiet(&self, module: usize, name: &Ident) -> TypeId {
+        self.local_types
+            .get(module)
+            .and_then(|m| m.get(&name.name).copied())
+            .or_else(|| self.types.lookup(&name.name))
+            .unwrap_or(TypeId::ERROR)
+    }
+
     fn check_decl(&mut self, cx: &mut Cx<'_>, d: &ast::DataDecl, module_level: bool) {
-        let ty = self.resolve_type(cx.module, &d.type_name);
-        let ty = Ty { id: ty, dims: d.dims.len() as u8 };
+        let ty = if module_level {
+            self.resolve_type_quiet(cx.module, &d.type_name)
+        } else {
+            self.resolve_type(cx.module, &d.type_name)
+        };
+        let ty = Ty {
+            id: ty,
+            dims: d.dims.len() as u8,
+        };
         if !module_level && (d.storage == Storage::Pers || d.scope != ast::Scope::Global) {
-            let what = if d.storage == Storage::Pers { "PERS" } else if d.scope == ast::Scope::Local { "LOCAL" } else { "TASK" };
+            let what = if d.storage == Storage::Pers {
+                "PERS"
+            } else if d.scope == ast::Scope::Local {
+                "LOCAL"
+            } else {
+                "TASK"
+            };
             self.emit(
-                Diagnostic::error("E0314", d.span, format!("{what} data cannot be declared inside a routine"))
-                    .with_help("declare it at module level, or use VAR or CONST routine data"),
+                Diagnostic::error(
+                    "E0314",
+                    d.span,
+                    format!("{what} data cannot be declared inside a routine"),
+                )
+                .with_help("declare it at module level, or use VAR or CONST routine data"),
             );
         }
         for dim in &d.dims {
             let t = self.expr(cx, dim, None);
             self.expect(t, Ty::scalar(self.k.num), dim.span);
             if !self.is_const_expr(cx, dim) {
-                self.emit(Diagnostic::error("E0307", dim.span, "array size must be a constant expression"));
+                self.emit(Diagnostic::error(
+                    "E0307",
+                    dim.span,
+                    "array size must be a constant expression",
+                ));
             }
         }
         match self.types.class(ty.id) {
             ValueClass::Value => {}
             class => {
-                let kind = if class == ValueClass::NonValue { "non-value" } else { "semi-value" };
+                let kind = if class == ValueClass::NonValue {
+                    "non-value"
+                } else {
+                    "semi-value"
+                };
                 let tn = self.types.name(ty.id).to_string();
                 if d.storage != Storage::Var {
-                    self.emit(
-                        Diagnostic::error("E0309", d.span, format!("`{tn}` is a {kind} type; its data must be declared VAR"))
-                    );
+                    self.emit(Diagnostic::error(
+                        "E0309",
+                        d.span,
+                        format!("`{tn}` is a {kind} type; its data must be declared VAR"),
+                    ));
                 } else if let Some(init) = &d.init {
-                    self.emit(Diagnostic::error("E0309", init.span, format!("`{tn}` is a {kind} type; its data cannot have an initial value")));
+                    self.emit(Diagnostic::error(
+                        "E0309",
+                        init.span,
+                        format!("`{tn}` is a {kind} type; its data cannot have an initial value"),
+                    ));
                 }
             }
         }
         if let Some(init) = &d.init {
+            if !d.dims.is_empty() {
+                let sizes: Vec<Option<usize>> = d
+                    .dims
+                    .iter()
+                    .map(|e| match e.kind {
+                        ExprKind::Num(n) if n >= 1.0 && n.fract() == 0.0 => Some(n as usize),
+                        _ => None,
+                    })
+                    .collect();
+                self.array_shape(init, &sizes, &d.name.name, 1);
+            }
             let t = self.expr(cx, init, Some(ty));
             self.expect(t, ty, init.span);
             if d.storage != Storage::Var && !self.is_const_expr(cx, init) {
-                let what = if d.storage == Storage::Const { "CONST" } else { "PERS" };
+                let what = if d.storage == Storage::Const {
+                    "CONST"
+                } else {
+                    "PERS"
+                };
                 self.emit(
-                    Diagnostic::error("E0307", init.span, format!("the initial value of {what} `{}` must be a constant expression", d.name.name))
-                        .with_help("use literals, aggregates and other constants only"),
+                    Diagnostic::error(
+                        "E0307",
+                        init.span,
+                        format!(
+                            "the initial value of {what} `{}` must be a constant expression",
+                            d.name.name
+                        ),
+                    )
+                    .with_help("use literals, aggregates and other constants only"),
                 );
             }
         } else if d.storage == Storage::Const {
-            self.emit(Diagnostic::error("E0307", d.span, format!("CONST `{}` needs an initial value", d.name.name)));
-        } else if d.storage == Storage::Pers && module_level && !self.pers_with_init.contains(&d.name.name) {
+            self.emit(Diagnostic::error(
+                "E0307",
+                d.span,
+                format!("CONST `{}` needs an initial value", d.name.name),
+            ));
+        } else if d.storage == Storage::Pers
+            && module_level
+            && self.types.class(ty.id) == ValueClass::Value
+            && !self.pers_with_init.contains(&d.name.name)
+        {
             self.emit(
                 Diagnostic::warning("W0201", d.name.span, format!("PERS `{}` has no initial value and no declaration with a value in the program", d.name.name))
-                    .with_help("give it an initial value; on the controller it starts with the zero value of its type"),
+                    .with_help("give it an initial value here, or declare it with a value in another module or task"),
             );
+        }
+    }
+
+    /// Checks the element counts of an array initialiser against literal dimensions.
+    fn array_shape(&mut self, init: &Expr, sizes: &[Option<usize>], name: &str, level: usize) {
+        let (Some(first), ExprKind::Aggregate(elems)) = (sizes.first(), &init.kind) else {
+            return;
+        };
+        if let Some(n) = first
+            && *n != elems.len()
+        {
+            let dim = if sizes.len() > 1 || level > 1 {
+                format!(" in dimension {level}")
+            } else {
+                String::new()
+            };
+            self.emit(Diagnostic::error(
+                "E0302",
+                init.span,
+                format!(
+                    "array `{name}` has {n} elements{dim} but the aggregate has {}",
+                    elems.len()
+                ),
+            ));
+            return;
+        }
+        for e in elems {
+            self.array_shape(e, &sizes[1..], name, level + 1);
         }
     }
 
@@ -467,17 +630,30 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
             ast::RoutineKind::Proc => (RoutineKind::Proc, None),
             ast::RoutineKind::Func { return_type } => {
                 // Resolved during collection; look it up again quietly.
-                let id = self.local_types.get(module).and_then(|m| m.get(&return_type.name).copied())
+                let id = self
+                    .local_types
+                    .get(module)
+                    .and_then(|m| m.get(&return_type.name).copied())
                     .or_else(|| self.types.lookup(&return_type.name))
                     .unwrap_or(TypeId::ERROR);
                 (RoutineKind::Func, Some(id))
             }
             ast::RoutineKind::Trap => (RoutineKind::Trap, None),
         };
-        let mut rc = RoutineCx { kind, ret, locals: NameMap::default(), for_vars: Vec::new(), labels: NameMap::default(), in_error: false };
+        let mut rc = RoutineCx {
+            kind,
+            ret,
+            locals: NameMap::default(),
+            for_vars: Vec::new(),
+            labels: NameMap::default(),
+            in_error: false,
+        };
         for g in &r.params {
             for p in &g.alternatives {
-                let id = self.local_types.get(module).and_then(|m| m.get(&p.type_name.name).copied())
+                let id = self
+                    .local_types
+                    .get(module)
+                    .and_then(|m| m.get(&p.type_name.name).copied())
                     .or_else(|| self.types.lookup(&p.type_name.name))
                     .unwrap_or(TypeId::ERROR);
                 let mode = match p.mode {
@@ -486,37 +662,90 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
                     ast::ParamMode::Var => Mode::Var,
                     ast::ParamMode::Pers => Mode::Pers,
                 };
-                let sym = LocalSym { ty: Ty { id, dims: p.open_dims }, root: Root::Param(mode), optional: p.optional, decl: p.name.span };
+                let sym = LocalSym {
+                    ty: Ty {
+                        id,
+                        dims: p.open_dims,
+                    },
+                    root: Root::Param(mode),
+                    optional: p.optional,
+                    decl: p.name.span,
+                };
                 if let Err(first) = rc.locals.insert_new(&p.name.name, sym) {
                     let first = first.decl;
-                    self.emit(Diagnostic::error("E0205", p.name.span, format!("parameter `{}` is declared twice", p.name.name)).with_label(first, "first declared here"));
+                    self.emit(
+                        Diagnostic::error(
+                            "E0205",
+                            p.name.span,
+                            format!("parameter `{}` is declared twice", p.name.name),
+                        )
+                        .with_label(first, "first declared here"),
+                    );
                 }
             }
         }
-        let mut cx = Cx { module, routine: Some(rc) };
+        let mut cx = Cx {
+            module,
+            routine: Some(rc),
+        };
         for d in &r.data {
             self.check_decl(&mut cx, d, false);
-            let id = self.local_types.get(module).and_then(|m| m.get(&d.type_name.name).copied())
+            let id = self
+                .local_types
+                .get(module)
+                .and_then(|m| m.get(&d.type_name.name).copied())
                 .or_else(|| self.types.lookup(&d.type_name.name))
                 .unwrap_or(TypeId::ERROR);
-            let root = match d.storage { Storage::Var => Root::Var, Storage::Pers => Root::Pers, Storage::Const => Root::Const };
-            let sym = LocalSym { ty: Ty { id, dims: d.dims.len() as u8 }, root, optional: false, decl: d.name.span };
+            let root = match d.storage {
+                Storage::Var => Root::Var,
+                Storage::Pers => Root::Pers,
+                Storage::Const => Root::Const,
+            };
+            let sym = LocalSym {
+                ty: Ty {
+                    id,
+                    dims: d.dims.len() as u8,
+                },
+                root,
+                optional: false,
+                decl: d.name.span,
+            };
             if let Some(rc) = cx.routine.as_mut()
                 && let Err(first) = rc.locals.insert_new(&d.name.name, sym)
             {
                 let first = first.decl;
-                self.emit(Diagnostic::error("E0205", d.name.span, format!("`{}` is declared twice in routine `{}`", d.name.name, r.name.name)).with_label(first, "first declared here"));
+                self.emit(
+                    Diagnostic::error(
+                        "E0205",
+                        d.name.span,
+                        format!(
+                            "`{}` is declared twice in routine `{}`",
+                            d.name.name, r.name.name
+                        ),
+                    )
+                    .with_label(first, "first declared here"),
+                );
             }
         }
         // Labels of the whole routine, so that GOTO may jump forwards.
         let mut labels = NameMap::default();
         self.collect_labels(&r.body, &mut labels);
-        if let Some(b) = &r.backward { self.collect_labels(b, &mut labels); }
-        if let Some(e) = &r.error { self.collect_labels(&e.body, &mut labels); }
-        if let Some(u) = &r.undo { self.collect_labels(u, &mut labels); }
-        if let Some(rc) = cx.routine.as_mut() { rc.labels = labels; }
+        if let Some(b) = &r.backward {
+            self.collect_labels(b, &mut labels);
+        }
+        if let Some(e) = &r.error {
+            self.collect_labels(&e.body, &mut labels);
+        }
+        if let Some(u) = &r.undo {
+            self.collect_labels(u, &mut labels);
+        }
+        if let Some(rc) = cx.routine.as_mut() {
+            rc.labels = labels;
+        }
         self.stmts(&mut cx, &r.body);
-        if let Some(b) = &r.backward { self.stmts(&mut cx, b); }
+        if let Some(b) = &r.backward {
+            self.stmts(&mut cx, b);
+        }
         if let Some(e) = &r.error {
             if let Some(list) = &e.errnos {
                 for n in list {
@@ -524,11 +753,17 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
                     self.expect(t, Ty::scalar(self.k.errnum), n.span);
                 }
             }
-            if let Some(rc) = cx.routine.as_mut() { rc.in_error = true; }
+            if let Some(rc) = cx.routine.as_mut() {
+                rc.in_error = true;
+            }
             self.stmts(&mut cx, &e.body);
-            if let Some(rc) = cx.routine.as_mut() { rc.in_error = false; }
+            if let Some(rc) = cx.routine.as_mut() {
+                rc.in_error = false;
+            }
         }
-        if let Some(u) = &r.undo { self.stmts(&mut cx, u); }
+        if let Some(u) = &r.undo {
+            self.stmts(&mut cx, u);
+        }
     }
 
     fn collect_labels(&mut self, body: &[Stmt], labels: &mut NameMap<Span>) {
@@ -537,18 +772,40 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
                 StmtKind::Label(l) => {
                     if let Err(first) = labels.insert_new(&l.name, l.span) {
                         let first = *first;
-                        self.emit(Diagnostic::error("E0207", l.span, format!("label `{}` is declared twice", l.name)).with_label(first, "first declared here"));
+                        self.emit(
+                            Diagnostic::error(
+                                "E0207",
+                                l.span,
+                                format!("label `{}` is declared twice", l.name),
+                            )
+                            .with_label(first, "first declared here"),
+                        );
                     }
                 }
-                StmtKind::If { branches, otherwise } => {
-                    for b in branches { self.collect_labels(&b.body, labels); }
-                    if let Some(o) = otherwise { self.collect_labels(o, labels); }
+                StmtKind::If {
+                    branches,
+                    otherwise,
+                } => {
+                    for b in branches {
+                        self.collect_labels(&b.body, labels);
+                    }
+                    if let Some(o) = otherwise {
+                        self.collect_labels(o, labels);
+                    }
                 }
-                StmtKind::CompactIf { stmt, .. } => self.collect_labels(std::slice::from_ref(stmt), labels),
-                StmtKind::For { body, .. } | StmtKind::While { body, .. } => self.collect_labels(body, labels),
+                StmtKind::CompactIf { stmt, .. } => {
+                    self.collect_labels(std::slice::from_ref(stmt), labels)
+                }
+                StmtKind::For { body, .. } | StmtKind::While { body, .. } => {
+                    self.collect_labels(body, labels)
+                }
                 StmtKind::Test { cases, default, .. } => {
-                    for c in cases { self.collect_labels(&c.body, labels); }
-                    if let Some(d) = default { self.collect_labels(d, labels); }
+                    for c in cases {
+                        self.collect_labels(&c.body, labels);
+                    }
+                    if let Some(d) = default {
+                        self.collect_labels(d, labels);
+                    }
                 }
                 _ => {}
             }
@@ -570,38 +827,59 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
                     let t = self.expr(cx, e, None);
                     self.expect(t, Ty::scalar(self.k.string), e.span);
                     for a in args {
-                        if let Some(v) = arg_value(a) && !is_agg(v) {
+                        if let Some(v) = arg_value(a)
+                            && !is_agg(v)
+                        {
                             self.expr(cx, v, None);
                         }
                     }
                 }
             },
-            StmtKind::If { branches, otherwise } => {
+            StmtKind::If {
+                branches,
+                otherwise,
+            } => {
                 for b in branches {
                     self.cond(cx, &b.cond);
                     self.stmts(cx, &b.body);
                 }
-                if let Some(o) = otherwise { self.stmts(cx, o); }
+                if let Some(o) = otherwise {
+                    self.stmts(cx, o);
+                }
             }
             StmtKind::CompactIf { cond, stmt } => {
                 self.cond(cx, cond);
                 self.stmt(cx, stmt);
             }
-            StmtKind::For { var, from, to, step, body } => {
+            StmtKind::For {
+                var,
+                from,
+                to,
+                step,
+                body,
+            } => {
                 let num = Ty::scalar(self.k.num);
                 for e in [Some(from), Some(to), step.as_ref()].into_iter().flatten() {
                     let t = self.expr(cx, e, None);
                     self.expect(t, num, e.span);
                 }
-                if let Some(rc) = cx.routine.as_mut() { rc.for_vars.push(var); }
+                if let Some(rc) = cx.routine.as_mut() {
+                    rc.for_vars.push(var);
+                }
                 self.stmts(cx, body);
-                if let Some(rc) = cx.routine.as_mut() { rc.for_vars.pop(); }
+                if let Some(rc) = cx.routine.as_mut() {
+                    rc.for_vars.pop();
+                }
             }
             StmtKind::While { cond, body } => {
                 self.cond(cx, cond);
                 self.stmts(cx, body);
             }
-            StmtKind::Test { subject, cases, default } => {
+            StmtKind::Test {
+                subject,
+                cases,
+                default,
+            } => {
                 let st = self.expr(cx, subject, None);
                 for c in cases {
                     for v in &c.values {
@@ -610,27 +888,47 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
                     }
                     self.stmts(cx, &c.body);
                 }
-                if let Some(d) = default { self.stmts(cx, d); }
+                if let Some(d) = default {
+                    self.stmts(cx, d);
+                }
             }
             StmtKind::Label(_) => {}
             StmtKind::Goto(l) => {
-                let known = cx.routine.as_ref().is_some_and(|rc| rc.labels.contains(&l.name));
+                let known = cx
+                    .routine
+                    .as_ref()
+                    .is_some_and(|rc| rc.labels.contains(&l.name));
                 if !known {
-                    self.emit(Diagnostic::error("E0206", l.span, format!("no label `{}` in this routine", l.name)));
+                    self.emit(Diagnostic::error(
+                        "E0206",
+                        l.span,
+                        format!("no label `{}` in this routine", l.name),
+                    ));
                 }
             }
             StmtKind::Return(v) => {
-                let (kind, ret) = cx.routine.as_ref().map(|rc| (rc.kind, rc.ret)).unwrap_or((RoutineKind::Proc, None));
+                let (kind, ret) = cx
+                    .routine
+                    .as_ref()
+                    .map(|rc| (rc.kind, rc.ret))
+                    .unwrap_or((RoutineKind::Proc, None));
                 match (kind, v) {
                     (RoutineKind::Func, Some(e)) => {
                         let rt = Ty::scalar(ret.unwrap_or(TypeId::ERROR));
                         let t = self.expr(cx, e, Some(rt));
                         self.expect(t, rt, e.span);
                     }
-                    (RoutineKind::Func, None) => self.emit(Diagnostic::error("E0401", s.span, "RETURN in a FUNC needs a value")),
+                    (RoutineKind::Func, None) => self.emit(Diagnostic::error(
+                        "E0401",
+                        s.span,
+                        "RETURN in a FUNC needs a value",
+                    )),
                     (_, Some(e)) => {
                         self.expr(cx, e, None);
-                        self.emit(Diagnostic::error("E0401", e.span, "only a FUNC can return a value").with_help("remove the value, or declare the routine as FUNC"));
+                        self.emit(
+                            Diagnostic::error("E0401", e.span, "only a FUNC can return a value")
+                                .with_help("remove the value, or declare the routine as FUNC"),
+                        );
                     }
                     (_, None) => {}
                 }
@@ -643,29 +941,55 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
                 }
                 None => {
                     if !cx.routine.as_ref().is_some_and(|rc| rc.in_error) {
-                        self.emit(Diagnostic::error("E0402", s.span, "RAISE without an error number is only allowed in an error handler"));
+                        self.emit(Diagnostic::error(
+                            "E0402",
+                            s.span,
+                            "RAISE without an error number is only allowed in an error handler",
+                        ));
                     }
                 }
             },
             StmtKind::Retry | StmtKind::TryNext => {
                 if !cx.routine.as_ref().is_some_and(|rc| rc.in_error) {
-                    let w = if matches!(s.kind, StmtKind::Retry) { "RETRY" } else { "TRYNEXT" };
-                    self.emit(Diagnostic::error("E0402", s.span, format!("{w} is only allowed in an ERROR handler")));
+                    let w = if matches!(s.kind, StmtKind::Retry) {
+                        "RETRY"
+                    } else {
+                        "TRYNEXT"
+                    };
+                    self.emit(Diagnostic::error(
+                        "E0402",
+                        s.span,
+                        format!("{w} is only allowed in an ERROR handler"),
+                    ));
                 }
             }
             StmtKind::Connect { interrupt, trap } => {
                 let t = self.expr(cx, interrupt, None);
                 self.expect(t, Ty::scalar(self.k.intnum), interrupt.span);
                 if let Some(root) = self.place_root(cx, interrupt)
-                    && !matches!(root, Root::Var | Root::Param(Mode::Var | Mode::InOut | Mode::In))
+                    && !matches!(
+                        root,
+                        Root::Var | Root::Param(Mode::Var | Mode::InOut | Mode::In)
+                    )
                 {
-                    self.emit(Diagnostic::error("E0508", interrupt.span, "CONNECT needs a VAR intnum variable"));
+                    self.emit(Diagnostic::error(
+                        "E0508",
+                        interrupt.span,
+                        "CONNECT needs a VAR intnum variable",
+                    ));
                 }
                 match self.find_routine(cx.module, &trap.name) {
                     Some(r) if r.kind == RoutineKind::Trap => {}
                     Some(r) => {
                         let (kind, decl) = (r.kind, r.decl);
-                        self.emit(Diagnostic::error("E0209", trap.span, format!("`{}` is a {}, not a TRAP", trap.name, kind_name(kind))).with_label(decl, "declared here"));
+                        self.emit(
+                            Diagnostic::error(
+                                "E0209",
+                                trap.span,
+                                format!("`{}` is a {}, not a TRAP", trap.name, kind_name(kind)),
+                            )
+                            .with_label(decl, "declared here"),
+                        );
                     }
                     None => self.unknown_routine(cx, trap, "trap"),
                 }
@@ -681,10 +1005,26 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
     fn assign(&mut self, cx: &mut Cx<'_>, target: &Expr, value: &Expr) {
         let tt = self.expr(cx, target, None);
         match self.place_root(cx, target) {
-            None => self.emit(Diagnostic::error("E0403", target.span, "the left side of `:=` must be data (a variable, persistent or parameter)")),
-            Some(Root::Const) => self.emit(Diagnostic::error("E0308", target.span, "cannot assign to a constant")),
-            Some(Root::ForVar) => self.emit(Diagnostic::error("E0308", target.span, "cannot assign to a FOR loop variable")),
-            Some(Root::ReadOnly) => self.emit(Diagnostic::error("E0308", target.span, "this predefined data is read-only")),
+            None => self.emit(Diagnostic::error(
+                "E0403",
+                target.span,
+                "the left side of `:=` must be data (a variable, persistent or parameter)",
+            )),
+            Some(Root::Const) => self.emit(Diagnostic::error(
+                "E0308",
+                target.span,
+                "cannot assign to a constant",
+            )),
+            Some(Root::ForVar) => self.emit(Diagnostic::error(
+                "E0308",
+                target.span,
+                "cannot assign to a FOR loop variable",
+            )),
+            Some(Root::ReadOnly) => self.emit(Diagnostic::error(
+                "E0308",
+                target.span,
+                "this predefined data is read-only",
+            )),
             Some(_) => {}
         }
         if !tt.is_error() && self.types.class(tt.id) != ValueClass::Value {
@@ -702,14 +1042,22 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
         }
         let e = self.types.display(expected);
         let f = self.types.display(found);
-        self.emit(Diagnostic::error("E0301", span, format!("mismatched types: expected `{e}`, found `{f}`")));
+        self.emit(Diagnostic::error(
+            "E0301",
+            span,
+            format!("mismatched types: expected `{e}`, found `{f}`"),
+        ));
         false
     }
 
     // ------------------------------------------------------------------ names
 
     fn find_routine(&self, module: usize, name: &str) -> Option<&RoutineSym> {
-        let s = self.locals.get(module).and_then(|m| m.get(name)).or_else(|| self.globals.get(name))?;
+        let s = self
+            .locals
+            .get(module)
+            .and_then(|m| m.get(name))
+            .or_else(|| self.globals.get(name))?;
         match s {
             Symbol::Routine(id) => self.routines.get(id.0 as usize),
             Symbol::Data(_) => None,
@@ -720,29 +1068,50 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
     fn lookup_data(&mut self, cx: &Cx<'_>, name: &Ident) -> Result<DataRef, Option<Symbol>> {
         if let Some(rc) = &cx.routine {
             if rc.for_vars.iter().rev().any(|v| v.eq_name(&name.name)) {
-                return Ok(DataRef { ty: Ty::scalar(self.k.num), root: Root::ForVar });
+                return Ok(DataRef {
+                    ty: Ty::scalar(self.k.num),
+                    root: Root::ForVar,
+                });
             }
             if let Some(l) = rc.locals.get(&name.name) {
-                return Ok(DataRef { ty: l.ty, root: l.root });
+                return Ok(DataRef {
+                    ty: l.ty,
+                    root: l.root,
+                });
             }
         }
-        let sym = self.locals.get(cx.module).and_then(|m| m.get(&name.name)).or_else(|| self.globals.get(&name.name)).copied();
+        let sym = self
+            .locals
+            .get(cx.module)
+            .and_then(|m| m.get(&name.name))
+            .or_else(|| self.globals.get(&name.name))
+            .copied();
         match sym {
             Some(Symbol::Data(id)) => {
                 let d = &self.data[id.0 as usize];
-                let root = match d.storage { Storage::Var => Root::Var, Storage::Pers => Root::Pers, Storage::Const => Root::Const };
+                let root = match d.storage {
+                    Storage::Var => Root::Var,
+                    Storage::Pers => Root::Pers,
+                    Storage::Const => Root::Const,
+                };
                 return Ok(DataRef { ty: d.ty, root });
             }
             Some(s @ Symbol::Routine(_)) => return Err(Some(s)),
             None => {}
         }
         if let Some(&i) = self.signals.get(&name.name) {
-            return Ok(DataRef { ty: Ty::scalar(self.io_signals[i].ty), root: Root::Var });
+            return Ok(DataRef {
+                ty: Ty::scalar(self.io_signals[i].ty),
+                root: Root::Var,
+            });
         }
         if let Some(p) = self.bt.data(&name.name) {
             let (pack, ty, storage, readonly) = (p.pack.clone(), p.ty, p.storage, p.readonly);
             if !self.pack_ok(&pack, &name.name, name.span) {
-                return Ok(DataRef { ty: Ty::ERROR, root: Root::Const });
+                return Ok(DataRef {
+                    ty: Ty::ERROR,
+                    root: Root::Const,
+                });
             }
             let root = match (storage, readonly) {
                 (_, true) => Root::ReadOnly,
@@ -750,7 +1119,10 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
                 (PredefStorage::Var, _) => Root::Var,
                 (PredefStorage::Pers, _) => Root::Pers,
             };
-            return Ok(DataRef { ty: Ty::scalar(ty), root });
+            return Ok(DataRef {
+                ty: Ty::scalar(ty),
+                root,
+            });
         }
         Err(None)
     }
@@ -763,14 +1135,21 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
             cands.extend(rc.locals.keys());
             cands.extend(rc.for_vars.iter().map(|v| v.name.as_str()));
         }
-        if let Some(m) = self.locals.get(cx.module) { cands.extend(m.keys()); }
+        if let Some(m) = self.locals.get(cx.module) {
+            cands.extend(m.keys());
+        }
         cands.extend(self.globals.keys());
-        let builtin_names: Vec<String> = self.bt.predefined_data().iter().map(|p| p.name.to_ascii_lowercase()).collect();
+        let builtin_names: Vec<String> = self
+            .bt
+            .predefined_data()
+            .iter()
+            .map(|p| p.name.to_ascii_lowercase())
+            .collect();
         cands.extend(builtin_names.iter().map(|s| s.as_str()));
         if let Some(s) = suggest(&key, cands) {
             d = d.with_help(format!("did you mean `{s}`?"));
         } else {
-            d = d.with_help("declare it, or, if it is an I/O signal of the controller configuration, declare it as `VAR signaldi/signaldo... name;` or use it with a signal instruction");
+            d = d.with_help("declare it; an I/O signal of the controller configuration is recognised where the program passes it to a signal instruction");
         }
         self.pending_unknown.push((key, name.span, d));
     }
@@ -783,12 +1162,22 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
         );
         let key = name.key();
         let mut cands: Vec<String> = Vec::new();
-        if let Some(m) = self.locals.get(cx.module) { cands.extend(m.keys().map(String::from)); }
+        if let Some(m) = self.locals.get(cx.module) {
+            cands.extend(m.keys().map(String::from));
+        }
         cands.extend(self.globals.keys().map(String::from));
-        let bt_names = if what == "function" { self.bt.functions() } else { self.bt.instructions() };
+        let bt_names = if what == "function" {
+            self.bt.functions()
+        } else {
+            self.bt.instructions()
+        };
         cands.extend(bt_names.iter().map(|s| s.name.to_ascii_lowercase()));
         if let Some(s) = suggest(&key, cands.iter().map(|s| s.as_str())) {
-            let shown = bt_names.iter().find(|b| b.name.eq_ignore_ascii_case(s)).map(|b| b.name.clone()).unwrap_or_else(|| s.to_string());
+            let shown = bt_names
+                .iter()
+                .find(|b| b.name.eq_ignore_ascii_case(s))
+                .map(|b| b.name.clone())
+                .unwrap_or_else(|| s.to_string());
             d = d.with_help(format!("did you mean `{shown}`?"));
         }
         self.emit(d);
@@ -807,7 +1196,9 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
                 // Unknown names were reported by `expr`; do not add a second error.
                 Err(_) => Some((Root::Var, true)),
             },
-            ExprKind::Field { base, .. } | ExprKind::Index { base, .. } => self.place(cx, base).map(|(r, _)| (r, false)),
+            ExprKind::Field { base, .. } | ExprKind::Index { base, .. } => {
+                self.place(cx, base).map(|(r, _)| (r, false))
+            }
             _ => None,
         }
     }
@@ -823,8 +1214,18 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
             ExprKind::Name(n) => match self.lookup_data(cx, n) {
                 Ok(d) => d.ty,
                 Err(Some(Symbol::Routine(id))) => {
-                    let (kind, decl) = { let r = &self.routines[id.0 as usize]; (r.kind, r.decl) };
-                    self.emit(Diagnostic::error("E0210", n.span, format!("`{}` is a {}, not data", n.name, kind_name(kind))).with_label(decl, "declared here"));
+                    let (kind, decl) = {
+                        let r = &self.routines[id.0 as usize];
+                        (r.kind, r.decl)
+                    };
+                    self.emit(
+                        Diagnostic::error(
+                            "E0210",
+                            n.span,
+                            format!("`{}` is a {}, not data", n.name, kind_name(kind)),
+                        )
+                        .with_label(decl, "declared here"),
+                    );
                     Ty::ERROR
                 }
                 Err(_) => {
@@ -838,7 +1239,15 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
                     return Ty::ERROR;
                 }
                 if bt.dims > 0 {
-                    self.emit(Diagnostic::error("E0305", field.span, format!("`{}` is an array; index it before taking component `{}`", self.types.display(bt), field.name)));
+                    self.emit(Diagnostic::error(
+                        "E0305",
+                        field.span,
+                        format!(
+                            "`{}` is an array; index it before taking component `{}`",
+                            self.types.display(bt),
+                            field.name
+                        ),
+                    ));
                     return Ty::ERROR;
                 }
                 match self.types.fields(bt.id) {
@@ -846,7 +1255,11 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
                         Some(f) => Ty::scalar(f.ty),
                         None => {
                             let list: Vec<&str> = fields.iter().map(|f| f.name.as_str()).collect();
-                            let msg = format!("record `{}` has no component `{}`", self.types.name(bt.id), field.name);
+                            let msg = format!(
+                                "record `{}` has no component `{}`",
+                                self.types.name(bt.id),
+                                field.name
+                            );
                             let help = match suggest(&field.key(), list.iter().copied()) {
                                 Some(s) => format!("did you mean `{s}`?"),
                                 None => format!("its components are {}", list.join(", ")),
@@ -857,7 +1270,14 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
                     },
                     None => {
                         let tn = self.types.name(bt.id).to_string();
-                        self.emit(Diagnostic::error("E0305", field.span, format!("`{tn}` is not a record; it has no component `{}`", field.name)));
+                        self.emit(Diagnostic::error(
+                            "E0305",
+                            field.span,
+                            format!(
+                                "`{tn}` is not a record; it has no component `{}`",
+                                field.name
+                            ),
+                        ));
                         Ty::ERROR
                     }
                 }
@@ -875,7 +1295,11 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
                     let msg = if bt.dims == 0 {
                         format!("`{}` is not an array", self.types.display(bt))
                     } else {
-                        format!("this array has {} dimension(s) but {} index(es) are given", bt.dims, indices.len())
+                        format!(
+                            "this array has {} dimension(s) but {} index(es) are given",
+                            bt.dims,
+                            indices.len()
+                        )
                     };
                     self.emit(Diagnostic::error("E0304", e.span, msg));
                     return Ty::ERROR;
@@ -886,7 +1310,14 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
             ExprKind::Aggregate(elems) => match expected {
                 Some(t) => self.aggregate(cx, elems, t, e.span),
                 None => {
-                    self.emit(Diagnostic::error("E0312", e.span, "the type of this aggregate cannot be inferred here").with_help("assign it to data of the wanted type first"));
+                    self.emit(
+                        Diagnostic::error(
+                            "E0312",
+                            e.span,
+                            "the type of this aggregate cannot be inferred here",
+                        )
+                        .with_help("assign it to data of the wanted type first"),
+                    );
                     Ty::ERROR
                 }
             },
@@ -904,8 +1335,19 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
                 if ok {
                     Ty::scalar(v)
                 } else {
-                    let sym = match op { UnaryOp::Neg => "-", UnaryOp::Plus => "+", UnaryOp::Not => "NOT" };
-                    self.emit(Diagnostic::error("E0306", e.span, format!("operator `{sym}` is not defined for `{}`", self.types.display(t))));
+                    let sym = match op {
+                        UnaryOp::Neg => "-",
+                        UnaryOp::Plus => "+",
+                        UnaryOp::Not => "NOT",
+                    };
+                    self.emit(Diagnostic::error(
+                        "E0306",
+                        e.span,
+                        format!(
+                            "operator `{sym}` is not defined for `{}`",
+                            self.types.display(t)
+                        ),
+                    ));
                     Ty::ERROR
                 }
             }
@@ -913,9 +1355,20 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
         }
     }
 
-    fn binary(&mut self, cx: &mut Cx<'_>, op: BinaryOp, lhs: &Expr, rhs: &Expr, expected: Option<Ty>, span: Span) -> Ty {
+    fn binary(
+        &mut self,
+        cx: &mut Cx<'_>,
+        op: BinaryOp,
+        lhs: &Expr,
+        rhs: &Expr,
+        expected: Option<Ty>,
+        span: Span,
+    ) -> Ty {
         let k = self.k;
-        let arith = matches!(op, BinaryOp::Add | BinaryOp::Sub | BinaryOp::Mul | BinaryOp::Div);
+        let arith = matches!(
+            op,
+            BinaryOp::Add | BinaryOp::Sub | BinaryOp::Mul | BinaryOp::Div
+        );
         let hint = if arith { expected } else { None };
         let (lt, rt) = if is_agg(lhs) && !is_agg(rhs) {
             let rt = self.expr(cx, rhs, hint);
@@ -927,31 +1380,57 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
             (lt, rt)
         };
         if lt.is_error() || rt.is_error() {
-            return if matches!(op, BinaryOp::Lt | BinaryOp::Le | BinaryOp::Eq | BinaryOp::Ne | BinaryOp::Ge | BinaryOp::Gt | BinaryOp::And | BinaryOp::Or | BinaryOp::Xor) {
+            return if matches!(
+                op,
+                BinaryOp::Lt
+                    | BinaryOp::Le
+                    | BinaryOp::Eq
+                    | BinaryOp::Ne
+                    | BinaryOp::Ge
+                    | BinaryOp::Gt
+                    | BinaryOp::And
+                    | BinaryOp::Or
+                    | BinaryOp::Xor
+            ) {
                 Ty::scalar(k.bool_)
             } else {
                 Ty::ERROR
             };
         }
         let value = |t: Ty, types: &TypeTable| -> Option<TypeId> {
-            (t.dims == 0 && types.class(t.id) != ValueClass::NonValue).then(|| types.canonical(types.value_type(t.id)))
+            (t.dims == 0 && types.class(t.id) != ValueClass::NonValue)
+                .then(|| types.canonical(types.value_type(t.id)))
         };
         let (Some(l), Some(r)) = (value(lt, &self.types), value(rt, &self.types)) else {
             return self.bad_op(op, lt, rt, span);
         };
         let num = |t: TypeId| self.types.is_numeric(t);
-        let numres = if l == k.num && r == k.num { k.num } else { k.dnum };
+        let numres = if l == k.num && r == k.num {
+            k.num
+        } else {
+            k.dnum
+        };
         let result = match op {
             BinaryOp::Add if num(l) && num(r) => Some(numres),
             BinaryOp::Add if l == k.string && r == k.string => Some(k.string),
             BinaryOp::Add | BinaryOp::Sub if l == k.pos && r == k.pos => Some(k.pos),
-            BinaryOp::Sub | BinaryOp::Div | BinaryOp::IntDiv | BinaryOp::Mod if num(l) && num(r) => Some(numres),
+            BinaryOp::Sub | BinaryOp::Div | BinaryOp::IntDiv | BinaryOp::Mod
+                if num(l) && num(r) =>
+            {
+                Some(numres)
+            }
             BinaryOp::Mul if num(l) && num(r) => Some(numres),
-            BinaryOp::Mul if (num(l) && r == k.pos) || (l == k.pos && (num(r) || r == k.pos)) => Some(k.pos),
+            BinaryOp::Mul if (num(l) && r == k.pos) || (l == k.pos && (num(r) || r == k.pos)) => {
+                Some(k.pos)
+            }
             BinaryOp::Mul if l == k.orient && r == k.orient => Some(k.orient),
-            BinaryOp::Lt | BinaryOp::Le | BinaryOp::Ge | BinaryOp::Gt if num(l) && num(r) => Some(k.bool_),
+            BinaryOp::Lt | BinaryOp::Le | BinaryOp::Ge | BinaryOp::Gt if num(l) && num(r) => {
+                Some(k.bool_)
+            }
             BinaryOp::Eq | BinaryOp::Ne if l == r || (num(l) && num(r)) => Some(k.bool_),
-            BinaryOp::And | BinaryOp::Or | BinaryOp::Xor if l == k.bool_ && r == k.bool_ => Some(k.bool_),
+            BinaryOp::And | BinaryOp::Or | BinaryOp::Xor if l == k.bool_ && r == k.bool_ => {
+                Some(k.bool_)
+            }
             _ => None,
         };
         match result {
@@ -962,19 +1441,31 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
 
     fn bad_op(&mut self, op: BinaryOp, lt: Ty, rt: Ty, span: Span) -> Ty {
         let (l, r) = (self.types.display(lt), self.types.display(rt));
-        self.emit(Diagnostic::error("E0306", span, format!("operator `{}` is not defined for `{l}` and `{r}`", op.symbol())));
+        self.emit(Diagnostic::error(
+            "E0306",
+            span,
+            format!(
+                "operator `{}` is not defined for `{l}` and `{r}`",
+                op.symbol()
+            ),
+        ));
         Ty::ERROR
     }
 
     fn aggregate(&mut self, cx: &mut Cx<'_>, elems: &[Expr], expected: Ty, span: Span) -> Ty {
         if expected.is_error() {
             for el in elems {
-                if !is_agg(el) { self.expr(cx, el, None); }
+                if !is_agg(el) {
+                    self.expr(cx, el, None);
+                }
             }
             return Ty::ERROR;
         }
         if expected.dims > 0 {
-            let elem = Ty { id: expected.id, dims: expected.dims - 1 };
+            let elem = Ty {
+                id: expected.id,
+                dims: expected.dims - 1,
+            };
             for el in elems {
                 let t = self.expr(cx, el, Some(elem));
                 self.expect(t, elem, el.span);
@@ -983,18 +1474,38 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
         }
         let Some(fields) = self.types.fields(expected.id).map(|f| f.to_vec()) else {
             let tn = self.types.name(expected.id).to_string();
-            self.emit(Diagnostic::error("E0303", span, format!("an aggregate `[...]` cannot be a `{tn}`")).with_help(format!("`{tn}` is not a record or array type")));
+            self.emit(
+                Diagnostic::error(
+                    "E0303",
+                    span,
+                    format!("an aggregate `[...]` cannot be a `{tn}`"),
+                )
+                .with_help(format!("`{tn}` is not a record or array type")),
+            );
             return Ty::ERROR;
         };
         if fields.len() != elems.len() {
             let tn = self.types.name(expected.id).to_string();
-            let list: Vec<String> = fields.iter().map(|f| format!("{} {}", self.types.name(f.ty), f.name)).collect();
+            let list: Vec<String> = fields
+                .iter()
+                .map(|f| format!("{} {}", self.types.name(f.ty), f.name))
+                .collect();
             self.emit(
-                Diagnostic::error("E0302", span, format!("`{tn}` has {} components but the aggregate has {}", fields.len(), elems.len()))
-                    .with_help(format!("{tn} = [{}]", list.join(", "))),
+                Diagnostic::error(
+                    "E0302",
+                    span,
+                    format!(
+                        "`{tn}` has {} components but the aggregate has {}",
+                        fields.len(),
+                        elems.len()
+                    ),
+                )
+                .with_help(format!("{tn} = [{}]", list.join(", "))),
             );
             for el in elems {
-                if !is_agg(el) { self.expr(cx, el, None); }
+                if !is_agg(el) {
+                    self.expr(cx, el, None);
+                }
             }
             return expected;
         }
@@ -1015,9 +1526,13 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
             },
             ExprKind::Aggregate(v) => v.iter().all(|x| self.is_const_expr(cx, x)),
             ExprKind::Unary { operand, .. } => self.is_const_expr(cx, operand),
-            ExprKind::Binary { lhs, rhs, .. } => self.is_const_expr(cx, lhs) && self.is_const_expr(cx, rhs),
+            ExprKind::Binary { lhs, rhs, .. } => {
+                self.is_const_expr(cx, lhs) && self.is_const_expr(cx, rhs)
+            }
             ExprKind::Field { base, .. } => self.is_const_expr(cx, base),
-            ExprKind::Index { base, indices } => self.is_const_expr(cx, base) && indices.iter().all(|i| self.is_const_expr(cx, i)),
+            ExprKind::Index { base, indices } => {
+                self.is_const_expr(cx, base) && indices.iter().all(|i| self.is_const_expr(cx, i))
+            }
             ExprKind::Call { .. } => false,
         }
     }
@@ -1028,7 +1543,14 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
         if let Some(r) = self.find_routine(cx.module, &name.name) {
             let (kind, sig, decl) = (r.kind, r.sig.clone(), r.decl);
             if kind != RoutineKind::Func {
-                self.emit(Diagnostic::error("E0510", name.span, format!("`{}` is a {}, not a function", name.name, kind_name(kind))).with_label(decl, "declared here"));
+                self.emit(
+                    Diagnostic::error(
+                        "E0510",
+                        name.span,
+                        format!("`{}` is a {}, not a function", name.name, kind_name(kind)),
+                    )
+                    .with_label(decl, "declared here"),
+                );
                 self.loose_args(cx, args);
                 return Ty::ERROR;
             }
@@ -1049,9 +1571,20 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
         }
         if let Some(sig) = self.bt.instruction(&name.name) {
             let n = sig.name.clone();
-            self.emit(Diagnostic::error("E0510", name.span, format!("`{n}` is an instruction, not a function")).with_help(format!("call it as a statement: `{n} ...;`")));
+            self.emit(
+                Diagnostic::error(
+                    "E0510",
+                    name.span,
+                    format!("`{n}` is an instruction, not a function"),
+                )
+                .with_help(format!("call it as a statement: `{n} ...;`")),
+            );
         } else if self.lookup_data(cx, name).is_ok() {
-            self.emit(Diagnostic::error("E0210", name.span, format!("`{}` is data, not a function", name.name)));
+            self.emit(Diagnostic::error(
+                "E0210",
+                name.span,
+                format!("`{}` is data, not a function", name.name),
+            ));
         } else {
             self.unknown_routine(cx, name, "function");
         }
@@ -1064,8 +1597,20 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
         if let Some(r) = self.find_routine(cx.module, &name.name) {
             let (kind, sig, decl) = (r.kind, r.sig.clone(), r.decl);
             if kind != RoutineKind::Proc {
-                let help = if kind == RoutineKind::Trap { "a TRAP runs when its interrupt occurs; connect it with CONNECT" } else { "use its value in an expression" };
-                self.emit(Diagnostic::error("E0510", name.span, format!("`{}` is a {}, not a procedure", name.name, kind_name(kind))).with_label(decl, "declared here").with_help(help));
+                let help = if kind == RoutineKind::Trap {
+                    "a TRAP runs when its interrupt occurs; connect it with CONNECT"
+                } else {
+                    "use its value in an expression"
+                };
+                self.emit(
+                    Diagnostic::error(
+                        "E0510",
+                        name.span,
+                        format!("`{}` is a {}, not a procedure", name.name, kind_name(kind)),
+                    )
+                    .with_label(decl, "declared here")
+                    .with_help(help),
+                );
                 self.loose_args(cx, args);
                 return;
             }
@@ -1082,9 +1627,20 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
         }
         if let Some(sig) = self.bt.function(&name.name) {
             let n = sig.name.clone();
-            self.emit(Diagnostic::error("E0510", name.span, format!("`{n}` is a function, not a procedure")).with_help("use its value, e.g. `x := ...;`"));
+            self.emit(
+                Diagnostic::error(
+                    "E0510",
+                    name.span,
+                    format!("`{n}` is a function, not a procedure"),
+                )
+                .with_help("use its value, e.g. `x := ...;`"),
+            );
         } else if self.lookup_data(cx, name).is_ok() {
-            self.emit(Diagnostic::error("E0210", name.span, format!("`{}` is data, not a procedure", name.name)));
+            self.emit(Diagnostic::error(
+                "E0210",
+                name.span,
+                format!("`{}` is data, not a procedure", name.name),
+            ));
         } else {
             self.unknown_routine(cx, name, "procedure");
         }
@@ -1094,7 +1650,9 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
     /// Checks argument expressions when there is no signature to check them against.
     fn loose_args(&mut self, cx: &mut Cx<'_>, args: &[ast::Arg]) {
         for a in args {
-            if let Some(v) = arg_value(a) && !is_agg(v) {
+            if let Some(v) = arg_value(a)
+                && !is_agg(v)
+            {
                 self.expr(cx, v, None);
             }
         }
@@ -1103,17 +1661,32 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
     fn present(&mut self, cx: &mut Cx<'_>, args: &[ast::Arg], span: Span) {
         let ok = match args {
             [a] => match arg_value(a).map(|v| &v.kind) {
-                Some(ExprKind::Name(n)) => cx.routine.as_ref().and_then(|rc| rc.locals.get(&n.name)).is_some_and(|l| l.optional),
+                Some(ExprKind::Name(n)) => cx
+                    .routine
+                    .as_ref()
+                    .and_then(|rc| rc.locals.get(&n.name))
+                    .is_some_and(|l| l.optional),
                 _ => false,
             },
             _ => false,
         };
         if !ok {
-            self.emit(Diagnostic::error("E0509", span, "Present() needs the name of an optional parameter of this routine"));
+            self.emit(Diagnostic::error(
+                "E0509",
+                span,
+                "Present() needs the name of an optional parameter of this routine",
+            ));
         }
     }
 
-    fn args(&mut self, cx: &mut Cx<'_>, sig: &Signature, callee: &Ident, args: &[ast::Arg], call_span: Span) {
+    fn args(
+        &mut self,
+        cx: &mut Cx<'_>,
+        sig: &Signature,
+        callee: &Ident,
+        args: &[ast::Arg],
+        call_span: Span,
+    ) {
         let groups = &sig.params;
         let mut used: Vec<Option<(Span, String)>> = vec![None; groups.len()];
         let mut next_required = 0usize;
@@ -1124,21 +1697,32 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
                         next_required += 1;
                     }
                     let Some(g) = groups.get(next_required) else {
-                        self.emit(Diagnostic::error("E0501", a.span, format!("too many arguments for `{}`", sig.name)).with_help(signature_help(&self.types, sig)));
-                        if !is_agg(value) { self.expr(cx, value, None); }
+                        self.emit(
+                            Diagnostic::error(
+                                "E0501",
+                                a.span,
+                                format!("too many arguments for `{}`", sig.name),
+                            )
+                            .with_help(signature_help(&self.types, sig)),
+                        );
+                        if !is_agg(value) {
+                            self.expr(cx, value, None);
+                        }
                         continue;
                     };
                     let given = name.as_ref().map(|n| n.name.clone()).unwrap_or_default();
                     used[next_required] = Some((a.span, given));
                     next_required += 1;
                     let p = match name {
-                        Some(n) => match g.alternatives.iter().find(|p| n.eq_name(&p.name)) {
-                            Some(p) => p,
-                            None => {
-                                self.emit(Diagnostic::error("E0511", n.span, format!("`{}` does not name this argument of `{}`; expected `{}`", n.name, sig.name, g.alternatives[0].name)));
-                                &g.alternatives[0]
+                        Some(n) => {
+                            match g.alternatives.iter().find(|p| n.eq_name(&p.name)) {
+                                Some(p) => p,
+                                None => {
+                                    self.emit(Diagnostic::error("E0511", n.span, format!("`{}` does not name this argument of `{}`; expected `{}`", n.name, sig.name, g.alternatives[0].name)));
+                                    &g.alternatives[0]
+                                }
                             }
-                        },
+                        }
                         None => self.pick_alternative(cx, g, value),
                     };
                     let p = p.clone();
@@ -1146,20 +1730,41 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
                 }
                 ArgKind::Optional { name, value } => {
                     let found = groups.iter().enumerate().find_map(|(gi, g)| {
-                        g.alternatives.iter().find(|p| p.optional && name.eq_name(&p.name)).map(|p| (gi, p.clone()))
+                        g.alternatives
+                            .iter()
+                            .find(|p| p.optional && name.eq_name(&p.name))
+                            .map(|p| (gi, p.clone()))
                     });
                     let Some((gi, p)) = found else {
                         self.unknown_optional(sig, name, groups);
-                        if let Some(v) = value && !is_agg(v) { self.expr(cx, v, None); }
+                        if let Some(v) = value
+                            && !is_agg(v)
+                        {
+                            self.expr(cx, v, None);
+                        }
                         continue;
                     };
                     self.mark_used(&mut used, gi, name, a.span, sig, groups);
                     match (p.switch, value) {
                         (true, Some(v)) => {
-                            self.emit(Diagnostic::error("E0504", v.span, format!("`\\{}` is a switch and takes no value", p.name)).with_help(format!("write just `\\{}`", p.name)));
+                            self.emit(
+                                Diagnostic::error(
+                                    "E0504",
+                                    v.span,
+                                    format!("`\\{}` is a switch and takes no value", p.name),
+                                )
+                                .with_help(format!("write just `\\{}`", p.name)),
+                            );
                         }
                         (false, None) => {
-                            self.emit(Diagnostic::error("E0505", a.span, format!("`\\{}` needs a value", p.name)).with_help(format!("write `\\{}:=value`", p.name)));
+                            self.emit(
+                                Diagnostic::error(
+                                    "E0505",
+                                    a.span,
+                                    format!("`\\{}` needs a value", p.name),
+                                )
+                                .with_help(format!("write `\\{}:=value`", p.name)),
+                            );
                         }
                         (false, Some(v)) => self.arg_value(cx, &p, v, sig),
                         (true, None) => {}
@@ -1167,13 +1772,20 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
                 }
                 ArgKind::Conditional { name, param } => {
                     let found = groups.iter().enumerate().find_map(|(gi, g)| {
-                        g.alternatives.iter().find(|p| p.optional && name.eq_name(&p.name)).map(|_| gi)
+                        g.alternatives
+                            .iter()
+                            .find(|p| p.optional && name.eq_name(&p.name))
+                            .map(|_| gi)
                     });
                     match found {
                         Some(gi) => self.mark_used(&mut used, gi, name, a.span, sig, groups),
                         None => self.unknown_optional(sig, name, groups),
                     }
-                    let ok = cx.routine.as_ref().and_then(|rc| rc.locals.get(&param.name)).is_some_and(|l| l.optional);
+                    let ok = cx
+                        .routine
+                        .as_ref()
+                        .and_then(|rc| rc.locals.get(&param.name))
+                        .is_some_and(|l| l.optional);
                     if !ok {
                         self.emit(Diagnostic::error("E0512", param.span, format!("`{}` is not an optional parameter of this routine", param.name)).with_help("a conditional argument `\\A?p` passes the caller's optional parameter `p` on"));
                     }
@@ -1187,25 +1799,63 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
             .map(|(_, g)| g.alternatives[0].name.as_str())
             .collect();
         if !missing.is_empty() {
-            let list = missing.iter().map(|m| format!("`{m}`")).collect::<Vec<_>>().join(", ");
+            let list = missing
+                .iter()
+                .map(|m| format!("`{m}`"))
+                .collect::<Vec<_>>()
+                .join(", ");
             self.emit(
-                Diagnostic::error("E0502", call_span, format!("`{}` is missing the required argument{} {list}", callee.name, if missing.len() > 1 { "s" } else { "" }))
-                    .with_help(signature_help(&self.types, sig)),
+                Diagnostic::error(
+                    "E0502",
+                    call_span,
+                    format!(
+                        "`{}` is missing the required argument{} {list}",
+                        callee.name,
+                        if missing.len() > 1 { "s" } else { "" }
+                    ),
+                )
+                .with_help(signature_help(&self.types, sig)),
             );
         }
     }
 
-    fn mark_used(&mut self, used: &mut [Option<(Span, String)>], gi: usize, name: &Ident, span: Span, sig: &Signature, groups: &[ParamGroup]) {
+    fn mark_used(
+        &mut self,
+        used: &mut [Option<(Span, String)>],
+        gi: usize,
+        name: &Ident,
+        span: Span,
+        sig: &Signature,
+        groups: &[ParamGroup],
+    ) {
         if let Some((first, first_name)) = &used[gi] {
             let first = *first;
             if first_name.eq_ignore_ascii_case(&name.name) {
-                self.emit(Diagnostic::error("E0507", span, format!("argument `\\{}` is given twice", name.name)).with_label(first, "already given here"));
-            } else {
-                let names: Vec<String> = groups[gi].alternatives.iter().map(|p| format!("\\{}", p.name)).collect();
                 self.emit(
-                    Diagnostic::error("E0506", span, format!("`\\{}` and `\\{}` of `{}` exclude each other", first_name, name.name, sig.name))
-                        .with_label(first, "already given here")
-                        .with_help(format!("give only one of {}", names.join(" | "))),
+                    Diagnostic::error(
+                        "E0507",
+                        span,
+                        format!("argument `\\{}` is given twice", name.name),
+                    )
+                    .with_label(first, "already given here"),
+                );
+            } else {
+                let names: Vec<String> = groups[gi]
+                    .alternatives
+                    .iter()
+                    .map(|p| format!("\\{}", p.name))
+                    .collect();
+                self.emit(
+                    Diagnostic::error(
+                        "E0506",
+                        span,
+                        format!(
+                            "`\\{}` and `\\{}` of `{}` exclude each other",
+                            first_name, name.name, sig.name
+                        ),
+                    )
+                    .with_label(first, "already given here")
+                    .with_help(format!("give only one of {}", names.join(" | "))),
                 );
             }
         }
@@ -1213,22 +1863,46 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
     }
 
     fn unknown_optional(&mut self, sig: &Signature, name: &Ident, groups: &[ParamGroup]) {
-        let opts: Vec<&str> = groups.iter().flat_map(|g| g.alternatives.iter()).filter(|p| p.optional).map(|p| p.name.as_str()).collect();
-        let mut d = Diagnostic::error("E0503", name.span, format!("`{}` has no optional argument `\\{}`", sig.name, name.name));
+        let opts: Vec<&str> = groups
+            .iter()
+            .flat_map(|g| g.alternatives.iter())
+            .filter(|p| p.optional)
+            .map(|p| p.name.as_str())
+            .collect();
+        let mut d = Diagnostic::error(
+            "E0503",
+            name.span,
+            format!("`{}` has no optional argument `\\{}`", sig.name, name.name),
+        );
         let lower: Vec<String> = opts.iter().map(|o| o.to_ascii_lowercase()).collect();
         if let Some(s) = suggest(&name.key(), lower.iter().map(|s| s.as_str())) {
-            let shown = opts.iter().find(|o| o.eq_ignore_ascii_case(s)).copied().unwrap_or(s);
+            let shown = opts
+                .iter()
+                .find(|o| o.eq_ignore_ascii_case(s))
+                .copied()
+                .unwrap_or(s);
             d = d.with_help(format!("did you mean `\\{shown}`?"));
         } else if opts.is_empty() {
             d = d.with_help(format!("`{}` has no optional arguments", sig.name));
         } else {
-            d = d.with_help(format!("optional arguments: {}", opts.iter().map(|o| format!("\\{o}")).collect::<Vec<_>>().join(" ")));
+            d = d.with_help(format!(
+                "optional arguments: {}",
+                opts.iter()
+                    .map(|o| format!("\\{o}"))
+                    .collect::<Vec<_>>()
+                    .join(" ")
+            ));
         }
         self.emit(d);
     }
 
     /// For a required group with alternatives (`num Value | dnum Dvalue`), picks the one the value fits.
-    fn pick_alternative<'g>(&mut self, cx: &mut Cx<'_>, g: &'g ParamGroup, value: &Expr) -> &'g ParamSig {
+    fn pick_alternative<'g>(
+        &mut self,
+        cx: &mut Cx<'_>,
+        g: &'g ParamGroup,
+        value: &Expr,
+    ) -> &'g ParamSig {
         if g.alternatives.len() > 1 && !is_agg(value) {
             // Typing twice is harmless for diagnostics only if the first pass is silent; use a scratch buffer.
             let (saved, pending) = (self.diags.len(), self.pending_unknown.len());
@@ -1255,12 +1929,19 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
         {
             if self.signals.get(&n.name).is_none() {
                 self.signals.insert(&n.name, self.io_signals.len());
-                self.io_signals.push(IoSignal { name: n.name.clone(), ty: id, first_use: n.span });
+                self.io_signals.push(IoSignal {
+                    name: n.name.clone(),
+                    ty: id,
+                    first_use: n.span,
+                });
             }
             return;
         }
         let expected = match &p.ty {
-            ParamType::One(id) => Some(Ty { id: *id, dims: p.open_dims }),
+            ParamType::One(id) => Some(Ty {
+                id: *id,
+                dims: p.open_dims,
+            }),
             _ => None,
         };
         let t = self.expr(cx, value, expected);
@@ -1269,7 +1950,10 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
                 if let Some(e) = expected {
                     if e.dims != t.dims && !t.is_error() && !e.is_error() {
                         let msg = if e.dims == 0 {
-                            format!("`{}` of `{}` takes a single value, not an array", p.name, sig.name)
+                            format!(
+                                "`{}` of `{}` takes a single value, not an array",
+                                p.name, sig.name
+                            )
                         } else {
                             format!("`{}` of `{}` takes an array", p.name, sig.name)
                         };
@@ -1278,19 +1962,43 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
                         self.expect(t, e, value.span);
                     } else if !t.is_error() && !self.types.same(e.id, t.id) {
                         // Reference parameters need the exact type (no num/dnum conversion).
-                        self.emit(Diagnostic::error("E0301", value.span, format!("mismatched types: expected `{}`, found `{}`", self.types.display(e), self.types.display(t))));
+                        self.emit(Diagnostic::error(
+                            "E0301",
+                            value.span,
+                            format!(
+                                "mismatched types: expected `{}`, found `{}`",
+                                self.types.display(e),
+                                self.types.display(t)
+                            ),
+                        ));
                     }
                 }
             }
             ParamType::AnyOf(ids) => {
-                if !t.is_error() && !ids.iter().any(|id| self.types.same(*id, self.types.value_type(t.id))) {
+                if !t.is_error()
+                    && !ids
+                        .iter()
+                        .any(|id| self.types.same(*id, self.types.value_type(t.id)))
+                {
                     let names: Vec<&str> = ids.iter().map(|i| self.types.name(*i)).collect();
-                    self.emit(Diagnostic::error("E0301", value.span, format!("mismatched types: expected one of `{}`, found `{}`", names.join("`, `"), self.types.display(t))));
+                    self.emit(Diagnostic::error(
+                        "E0301",
+                        value.span,
+                        format!(
+                            "mismatched types: expected one of `{}`, found `{}`",
+                            names.join("`, `"),
+                            self.types.display(t)
+                        ),
+                    ));
                 }
             }
             ParamType::Any => {
                 if p.open_dims > 0 && t.dims == 0 && !t.is_error() {
-                    self.emit(Diagnostic::error("E0513", value.span, format!("`{}` of `{}` takes an array", p.name, sig.name)));
+                    self.emit(Diagnostic::error(
+                        "E0513",
+                        value.span,
+                        format!("`{}` of `{}` takes an array", p.name, sig.name),
+                    ));
                 }
             }
         }
@@ -1305,8 +2013,13 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
         let ok = match (p.mode, place) {
             (_, None) => false,
             (Mode::Ref, Some(_)) => true,
-            (Mode::Var, Some((r, _))) => matches!(r, Root::Var | Root::Param(Mode::In | Mode::Var | Mode::InOut)),
-            (Mode::Pers, Some((r, whole))) => whole && matches!(r, Root::Pers | Root::Param(Mode::Pers | Mode::InOut)),
+            (Mode::Var, Some((r, _))) => matches!(
+                r,
+                Root::Var | Root::Param(Mode::In | Mode::Var | Mode::InOut)
+            ),
+            (Mode::Pers, Some((r, whole))) => {
+                whole && matches!(r, Root::Pers | Root::Param(Mode::Pers | Mode::InOut))
+            }
             (Mode::InOut, Some((r, whole))) => match r {
                 Root::Var | Root::Param(Mode::In | Mode::Var | Mode::InOut) => true,
                 Root::Pers | Root::Param(Mode::Pers) => whole,
@@ -1330,9 +2043,21 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
                 Some((Root::Pers, _)) | Some((Root::Param(Mode::Pers), _)) => "a persistent",
                 Some((Root::Var, _)) | Some((Root::Param(_), _)) => "a variable",
             };
-            self.emit(
-                Diagnostic::error("E0508", value.span, format!("`{}` of `{}` is a {} parameter and needs {need}, but this is {what}", p.name, sig.name, p.mode.keyword())),
-            );
+            self.emit(Diagnostic::error(
+                "E0508",
+                value.span,
+                format!(
+                    "`{}` of `{}` is {} {} parameter and needs {need}, but this is {what}",
+                    p.name,
+                    sig.name,
+                    if matches!(p.mode, Mode::InOut | Mode::In) {
+                        "an"
+                    } else {
+                        "a"
+                    },
+                    p.mode.keyword()
+                ),
+            ));
         }
     }
 
@@ -1345,21 +2070,43 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
                 self.diags.push(d);
             }
         }
-        if !self.modules.is_empty() && self.opts.require_main && !self.modules.iter().all(|m| m.system) {
+        if !self.modules.is_empty()
+            && self.opts.require_main
+            && !self.modules.iter().all(|m| m.system)
+        {
             let has_main = self.globals.get("main").is_some_and(|s| matches!(s, Symbol::Routine(id) if self.routines[id.0 as usize].kind == RoutineKind::Proc));
             if !has_main {
-                let span = self.routines.first().map(|r| r.decl).or_else(|| self.data.first().map(|d| d.decl)).unwrap_or_default();
+                let span = self
+                    .routines
+                    .first()
+                    .map(|r| r.decl)
+                    .or_else(|| self.data.first().map(|d| d.decl))
+                    .unwrap_or_default();
                 self.diags.push(Diagnostic::warning("W0202", span, format!("task `{name}` has no `main` procedure")).with_help("a program starts in `PROC main()`; check single modules with `--syntax-only` or together with the rest of the program"));
             }
         }
         let mut packs = Vec::new();
         for (pack, span, what) in &self.packs_used {
-            let title = self.bt.pack(pack).map(|p| p.title.clone()).unwrap_or_else(|| pack.clone());
-            let enable = self.bt.pack(pack).and_then(|p| p.enable.clone()).unwrap_or_else(|| "the matching controller option".into());
+            let title = self
+                .bt
+                .pack(pack)
+                .map(|p| p.title.clone())
+                .unwrap_or_else(|| pack.clone());
+            let enable = self
+                .bt
+                .pack(pack)
+                .and_then(|p| p.enable.clone())
+                .unwrap_or_else(|| "the matching controller option".into());
             if self.opts.packs == PackPolicy::Auto {
                 self.diags.push(
-                    Diagnostic::warning("W0203", *span, format!("`{what}` comes from the option package `{title}`"))
-                        .with_help(format!("the package was enabled automatically; a real controller needs {enable}")),
+                    Diagnostic::warning(
+                        "W0203",
+                        *span,
+                        format!("`{what}` comes from the option package `{title}`"),
+                    )
+                    .with_help(format!(
+                        "the package was enabled automatically; a real controller needs {enable}"
+                    )),
                 );
             }
             packs.push(pack.clone());
@@ -1395,11 +2142,10 @@ fn arg_value(a: &ast::Arg) -> Option<&Expr> {
     }
 }
 
-/// The signature as the manual writes it, for help lines.
+/// The signature in the manual's style with types, for help lines:
+/// `MoveL [\Conc] ToPoint:robtarget [\ID:identno] Speed:speeddata [\V:num]|[\T:num] ...`.
 pub fn signature_help(types: &TypeTable, sig: &Signature) -> String {
-    let mut out = String::new();
-    out.push_str(&sig.name);
-    let mut first = true;
+    let mut out = sig.name.clone();
     for g in &sig.params {
         out.push(' ');
         let alts: Vec<String> = g
@@ -1408,26 +2154,28 @@ pub fn signature_help(types: &TypeTable, sig: &Signature) -> String {
             .map(|p| {
                 let ty = match &p.ty {
                     ParamType::One(id) => types.name(*id).to_string(),
-                    ParamType::AnyOf(ids) => ids.iter().map(|i| types.name(*i)).collect::<Vec<_>>().join("/"),
+                    ParamType::AnyOf(ids) => ids
+                        .iter()
+                        .map(|i| types.name(*i))
+                        .collect::<Vec<_>>()
+                        .join("/"),
                     ParamType::Any => "anytype".into(),
                 };
-                let dims = if p.open_dims > 0 { format!("{{{}}}", vec!["*"; p.open_dims as usize].join(",")) } else { String::new() };
+                let dims = if p.open_dims > 0 {
+                    format!("{{{}}}", vec!["*"; p.open_dims as usize].join(","))
+                } else {
+                    String::new()
+                };
                 if p.switch {
                     format!("[\\{}]", p.name)
                 } else if p.optional {
-                    format!("[\\{}:={ty}{dims}]", p.name)
+                    format!("[\\{}:{ty}{dims}]", p.name)
                 } else {
                     format!("{}:{ty}{dims}", p.name)
                 }
             })
             .collect();
-        if !g.optional() && !first {
-            out.pop();
-            out.push_str(", ");
-        }
-        out.push_str(&alts.join(" | "));
-        first = false;
+        out.push_str(&alts.join("|"));
     }
     out
 }
-

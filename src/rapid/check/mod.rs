@@ -27,10 +27,14 @@ pub mod names;
 pub mod program;
 pub mod types;
 
-pub use program::{CheckedProgram, CheckedTask, DataId, DataSym, IoSignal, ModuleInfo, RoutineId, RoutineKind, RoutineSym, Symbol};
+pub use program::{
+    CheckedProgram, CheckedTask, DataId, DataSym, IoSignal, ModuleInfo, RoutineId, RoutineKind,
+    RoutineSym, Symbol,
+};
 
 use crate::rapid::ast::{Item, SourceUnit, Storage};
 use crate::rapid::diag::Diagnostic;
+use crate::rapid::parser::LoadedUnit;
 use builtins::BuiltinTable;
 use names::NameMap;
 
@@ -62,25 +66,50 @@ impl Default for CheckOptions {
 }
 
 /// The source units of one task.
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone)]
 pub struct TaskInput<'a> {
-    pub name: &'a str,
-    pub units: &'a [SourceUnit],
+    pub name: String,
+    pub units: Vec<&'a SourceUnit>,
 }
+
+/// The task name used when files do not come from a controller backup.
+pub const DEFAULT_TASK: &str = "T_ROB1";
 
 /// Checks units that form one task (`T_ROB1`) with the default options.
 pub fn check_program(units: &[SourceUnit]) -> (CheckedProgram, Vec<Diagnostic>) {
     check_tasks(
         &[TaskInput {
-            name: "T_ROB1",
-            units,
+            name: DEFAULT_TASK.to_string(),
+            units: units.iter().collect(),
         }],
         &CheckOptions::default(),
     )
 }
 
+/// Checks loaded files grouped by their task (files outside a backup's `TASKn` folders form `T_ROB1`).
+pub fn check_loaded(
+    units: &[LoadedUnit],
+    opts: &CheckOptions,
+) -> (CheckedProgram, Vec<Diagnostic>) {
+    let mut tasks: Vec<TaskInput<'_>> = Vec::new();
+    for u in units {
+        let name = u.task.as_deref().unwrap_or(DEFAULT_TASK);
+        match tasks.iter_mut().find(|t| t.name.eq_ignore_ascii_case(name)) {
+            Some(t) => t.units.push(&u.unit),
+            None => tasks.push(TaskInput {
+                name: name.to_string(),
+                units: vec![&u.unit],
+            }),
+        }
+    }
+    check_tasks(&tasks, opts)
+}
+
 /// Checks a program of several tasks against the embedded built-in table.
-pub fn check_tasks(tasks: &[TaskInput<'_>], opts: &CheckOptions) -> (CheckedProgram, Vec<Diagnostic>) {
+pub fn check_tasks(
+    tasks: &[TaskInput<'_>],
+    opts: &CheckOptions,
+) -> (CheckedProgram, Vec<Diagnostic>) {
     check_tasks_with(builtins::table(), tasks, opts)
 }
 
@@ -93,7 +122,7 @@ pub fn check_tasks_with(
     // PERS names with an initial value anywhere in the program: a PERS without value refers to one.
     let mut pers_with_init: NameMap<()> = NameMap::default();
     for t in tasks {
-        for u in t.units {
+        for u in &t.units {
             for m in &u.modules {
                 for item in &m.items {
                     if let Item::Data(d) = item

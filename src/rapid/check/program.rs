@@ -145,6 +145,8 @@ pub struct CheckedProgram {
 
 impl CheckedProgram {
     pub fn task(&self, name: &str) -> Option<&CheckedTask> {
-        self.tasks.iter().find(|t| t.name.eq_ignore_ascii_case(name))
+        self.tasks
+            .iter()
+            .find(|t| t.name.eq_ignore_ascii_case(name))
     }
 }
