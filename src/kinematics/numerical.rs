@@ -1,0 +1,215 @@
+//! Numerical inverse kinematics for any chain: Levenberg–Marquardt with box limits and restarts.
+//!
+//! Each iteration solves `(J·Jᵀ + λ·I)·y = e`, `Δq = Jᵀ·y` (a 6 × 6 system whatever the number of
+//! joints), with the error-dependent damping `λ = ½·|e|² + λ₀` of Sugihara (2011), which needs no
+//! step rejection. Joint limits are handled as an active set instead of a QP: a joint sitting at
+//! a limit whose step points outward is frozen (its Jacobian column removed) and the step is
+//! solved again; the result is clamped into the box. This is the exact solution of the damped
+//! least-squares problem restricted to the free joints, which is what a QP with bound constraints
+//! returns when no more than the frozen joints are active. Chains with more than six joints move
+//! towards the seed in the null space of `J` while far from the target (redundancy resolution).
+//! When an attempt stalls, it restarts from a random joint vector drawn from a PCG generator with
+//! a fixed seed, so results are deterministic.
+
+use nalgebra::{Matrix6, Vector6};
+use rand::{Rng, SeedableRng};
+use rand_pcg::Pcg64Mcg;
+
+use super::chain::{Chain, JointKind, MAX_DOF};
+use super::joints::JointVector;
+use super::rotation::rotation_vector;
+use super::{KinematicsError, Pose};
+
+/// Settings of the numerical solver.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct NumericalIk {
+    /// Position tolerance in metres.
+    pub tolerance_m: f64,
+    /// Orientation tolerance in radians.
+    pub tolerance_rad: f64,
+    /// Iterations per attempt.
+    pub max_iterations: usize,
+    /// Random restarts after the first attempt.
+    pub max_restarts: usize,
+    /// Constant part of the damping, `λ₀`.
+    pub damping: f64,
+    /// Null-space gain towards the seed for redundant chains (0 disables it).
+    pub nullspace_gain: f64,
+    /// Seed of the restart generator.
+    pub rng_seed: u64,
+}
+
+impl Default for NumericalIk {
+    fn default() -> Self {
+        NumericalIk {
+            tolerance_m: 1e-6,
+            tolerance_rad: 1e-6,
+            max_iterations: 60,
+            max_restarts: 200,
+            damping: 1e-4,
+            nullspace_gain: 0.2,
+            rng_seed: 0x5eed_0f4a_9100,
+        }
+    }
+}
+
+/// What a successful solve returns.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct NumericalSolution {
+    /// The joint values.
+    pub q: JointVector,
+    /// Total LM iterations used, over all attempts.
+    pub iterations: usize,
+    /// Restarts used.
+    pub restarts: usize,
+}
+
+#[inline]
+fn pose_error(target: &Pose, r: &nalgebra::Matrix3<f64>, p: &nalgebra::Vector3<f64>) -> Vector6<f64> {
+    let ep = target.translation - p;
+    let er = rotation_vector(&(target.rotation_matrix() * r.transpose()));
+    Vector6::new(ep.x, ep.y, ep.z, er.x, er.y, er.z)
+}
+
+impl NumericalIk {
+    /// Solves for the chain's tip at `target` (base frame), starting from `seed`.
+    pub fn solve(&self, chain: &Chain, target: &Pose, seed: &[f64]) -> Result<NumericalSolution, KinematicsError> {
+        chain.check_joints(seed)?;
+        if !(target.translation.iter().all(|v| v.is_finite()) && target.rotation.coords.iter().all(|v| v.is_finite())) {
+            return Err(KinematicsError::NonFinite { what: "target pose" });
+        }
+        let n = chain.dof();
+        let joints = chain.joints();
+        let target_r = target.rotation_matrix();
+        let mut rng = Pcg64Mcg::seed_from_u64(self.rng_seed);
+        let mut q = [0.0; MAX_DOF];
+        let mut home = [0.0; MAX_DOF];
+        for i in 0..n {
+            home[i] = seed[i].clamp(joints[i].min, joints[i].max);
+            q[i] = home[i];
+        }
+        let mut best = (f64::INFINITY, f64::INFINITY);
+        let mut iterations = 0;
+        let mut cols = [Vector6::zeros(); MAX_DOF];
+        for attempt in 0..=self.max_restarts {
+            if attempt > 0 {
+                for i in 0..n {
+                    let (lo, hi) = finite_range(joints[i].min, joints[i].max, joints[i].kind);
+                    q[i] = rng.random_range(lo..=hi);
+                }
+            }
+            let mut previous_error = f64::INFINITY;
+            for it in 0..self.max_iterations {
+                iterations += 1;
+                let tf = chain.jacobian_tf(&q[..n], &mut cols);
+                let e = {
+                    let ep = target.translation - tf.p;
+                    let er = rotation_vector(&(target_r * tf.r.transpose()));
+                    Vector6::new(ep.x, ep.y, ep.z, er.x, er.y, er.z)
+                };
+                let (ep, er) = (e.fixed_rows::<3>(0).norm(), e.fixed_rows::<3>(3).norm());
+                if ep + er < best.0 + best.1 {
+                    best = (ep, er);
+                }
+                if ep <= self.tolerance_m && er <= self.tolerance_rad {
+                    let mut out = JointVector::zeros(n);
+                    out.copy_from_slice(&q[..n]);
+                    return Ok(NumericalSolution {
+                        q: out,
+                        iterations,
+                        restarts: attempt,
+                    });
+                }
+                let err_sq = e.norm_squared();
+                // A stalled attempt (no real progress over the last iterations) restarts early.
+                if it >= 20 && err_sq > 0.25 * previous_error && err_sq > 1e-8 {
+                    break;
+                }
+                if it % 10 == 0 {
+                    previous_error = err_sq;
+                }
+                let lambda = 0.5 * err_sq + self.damping;
+                let mut free = [true; MAX_DOF];
+                let mut dq = [0.0; MAX_DOF];
+                for _pass in 0..3 {
+                    let Some(y) = damped_solve(&cols, &free, n, lambda, &e) else {
+                        break;
+                    };
+                    for i in 0..n {
+                        dq[i] = if free[i] { cols[i].dot(&y) } else { 0.0 };
+                    }
+                    if n > 6 && self.nullspace_gain > 0.0 && err_sq > 1e-8 {
+                        add_nullspace(&cols, &free, n, lambda, &home, &q, self.nullspace_gain, &mut dq);
+                    }
+                    // Freeze joints at a limit that the step pushes further out, then solve again.
+                    let mut changed = false;
+                    for i in 0..n {
+                        let v = q[i] + dq[i];
+                        if free[i] && ((v < joints[i].min && q[i] <= joints[i].min + 1e-12) || (v > joints[i].max && q[i] >= joints[i].max - 1e-12)) {
+                            free[i] = false;
+                            changed = true;
+                        }
+                    }
+                    if !changed {
+                        break;
+                    }
+                }
+                for i in 0..n {
+                    q[i] = (q[i] + dq[i]).clamp(joints[i].min, joints[i].max);
+                }
+            }
+        }
+        Err(KinematicsError::NotConverged {
+            position_error_m: best.0,
+            orientation_error_rad: best.1,
+        })
+    }
+
+    /// The pose error `[position; rotation vector]` of `q` against `target`.
+    pub fn error(chain: &Chain, target: &Pose, q: &[f64]) -> Result<Vector6<f64>, KinematicsError> {
+        chain.check_joints(q)?;
+        let tf = chain.fk_tf(q);
+        Ok(pose_error(target, &tf.r, &tf.p))
+    }
+}
+
+/// A sampling range for restarts: the limits, or ±π (±1 m) where a limit is infinite.
+fn finite_range(min: f64, max: f64, kind: JointKind) -> (f64, f64) {
+    let span = match kind {
+        JointKind::Revolute => std::f64::consts::PI,
+        JointKind::Prismatic => 1.0,
+    };
+    let lo = if min.is_finite() { min } else { -span };
+    let hi = if max.is_finite() { max } else { span };
+    if lo <= hi { (lo, hi) } else { (hi, lo) }
+}
+
+/// `(J_f·J_fᵀ + λ·I)⁻¹·e` over the free columns; `None` if the system is not positive definite.
+fn damped_solve(cols: &[Vector6<f64>; MAX_DOF], free: &[bool; MAX_DOF], n: usize, lambda: f64, e: &Vector6<f64>) -> Option<Vector6<f64>> {
+    let mut a = Matrix6::identity() * lambda;
+    for i in 0..n {
+        if free[i] {
+            a.ger(1.0, &cols[i], &cols[i], 1.0);
+        }
+    }
+    a.cholesky().map(|c| c.solve(e))
+}
+
+/// Adds `k·(I − J⁺·J)·(home − q)` restricted to the free joints, with the damped pseudo-inverse.
+fn add_nullspace(cols: &[Vector6<f64>; MAX_DOF], free: &[bool; MAX_DOF], n: usize, lambda: f64, home: &[f64; MAX_DOF], q: &[f64; MAX_DOF], gain: f64, dq: &mut [f64; MAX_DOF]) {
+    let mut v = [0.0; MAX_DOF];
+    let mut jv = Vector6::zeros();
+    for i in 0..n {
+        if free[i] {
+            v[i] = gain * (home[i] - q[i]);
+            jv += cols[i] * v[i];
+        }
+    }
+    if let Some(y) = damped_solve(cols, free, n, lambda, &jv) {
+        for i in 0..n {
+            if free[i] {
+                dq[i] += v[i] - cols[i].dot(&y);
+            }
+        }
+    }
+}
