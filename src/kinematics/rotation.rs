@@ -11,7 +11,7 @@
 //!   rotation; [`canonical`] picks the one with `w > 0`, or, when `w = 0`, the one whose first
 //!   non-zero vector component is positive. Every quaternion this module returns is canonical.
 
-use nalgebra::{Matrix3, Quaternion, Rotation3, UnitQuaternion, Vector3};
+use nalgebra::{Matrix3, Quaternion, UnitQuaternion, Vector3};
 
 use super::KinematicsError;
 
@@ -196,7 +196,19 @@ pub fn angle_between(a: &UnitQuaternion<f64>, b: &UnitQuaternion<f64>) -> f64 {
 
 /// The rotation vector (axis times angle, angle in `[0, π]`) of `R`: the logarithm map.
 pub fn rotation_vector(r: &Matrix3<f64>) -> Vector3<f64> {
-    Rotation3::from_matrix_unchecked(*r).scaled_axis()
+    // Going through the quaternion keeps small angles accurate; acos of the trace loses half the digits.
+    quat_rotation_vector(&matrix_to_quat(r))
+}
+
+/// The rotation vector (axis times angle, angle in `[0, π]`) of a unit quaternion.
+pub fn quat_rotation_vector(q: &UnitQuaternion<f64>) -> Vector3<f64> {
+    let c = q.quaternion().coords; // [x, y, z, w]
+    let (v, w) = if c[3] < 0.0 { (-c.xyz(), -c[3]) } else { (c.xyz(), c[3]) };
+    let s = v.norm();
+    if s < 1e-300 {
+        return Vector3::zeros();
+    }
+    v * (2.0 * s.atan2(w) / s)
 }
 
 /// The rotation by `|v|` about the axis `v` (exponential map).

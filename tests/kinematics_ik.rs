@@ -1,0 +1,131 @@
+//! Inverse kinematics: FK(IK(x)) = x for every robot model, configuration recovery, typed errors.
+
+use proptest::prelude::*;
+use proptest::test_runner::TestCaseError;
+use rapidvc::kinematics::{KinematicsError, Pose};
+use rapidvc::robot::{self, IkRequest, IkSolver, RobotModel};
+
+/// A strategy for joint vectors within the limits of `model` (±2π where unbounded).
+fn joints_of(model: &RobotModel) -> impl Strategy<Value = Vec<f64>> + use<> {
+    model
+        .axes
+        .iter()
+        .map(|a| a.min.max(-7.0)..=a.max.min(7.0))
+        .collect::<Vec<_>>()
+}
+
+/// Checks that every IK solution of FK(q) reproduces the pose and that one of them is `q` itself.
+fn check_round_trip(model: &RobotModel, q: &[f64]) -> Result<(), TestCaseError> {
+    let target = model.fk(q).unwrap();
+    let request = IkRequest { conf: None, seed: Some(q) };
+    let solutions = model.ik_all(&target, &request).map_err(|e| TestCaseError::fail(format!("{}: {e} at {q:?}", model.name)))?;
+    prop_assert!(!solutions.is_empty());
+    for s in &solutions {
+        let reached = model.fk(s).unwrap();
+        prop_assert!(reached.distance_m(&target) < 1e-6, "{}: {} m", model.name, reached.distance_m(&target));
+        prop_assert!(reached.angle_to_rad(&target) < 1e-6, "{}: {} rad", model.name, reached.angle_to_rad(&target));
+        model.chain.check_limits(s).map_err(|e| TestCaseError::fail(e.to_string()))?;
+    }
+    if !matches!(model.solver, IkSolver::Numerical) {
+        // The seed's own configuration is among the analytic solutions and comes first.
+        let d: f64 = solutions[0].iter().zip(q).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
+        prop_assert!(d < 1e-6, "{}: nearest solution {:?} is not the seed {q:?}", model.name, solutions[0].to_vec());
+    }
+    Ok(())
+}
+
+macro_rules! round_trip {
+    ($test:ident, $name:literal, $cases:expr) => {
+        #[test]
+        fn $test() {
+            let model = robot::builtin($name).unwrap();
+            let mut runner = proptest::test_runner::TestRunner::new(ProptestConfig::with_cases($cases));
+            runner.run(&joints_of(&model), |q| check_round_trip(&model, &q)).unwrap();
+        }
+    };
+}
+
+round_trip!(fk_ik_round_trip_irb120, "irb120", 512);
+round_trip!(fk_ik_round_trip_irb140, "irb140", 256);
+round_trip!(fk_ik_round_trip_irb2400, "irb2400", 256);
+round_trip!(fk_ik_round_trip_irb910sc, "irb910sc", 256);
+round_trip!(fk_ik_round_trip_ur5, "ur5", 128);
+round_trip!(fk_ik_round_trip_panda, "panda", 128);
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(512))]
+
+    #[test]
+    fn confdata_selects_the_original_configuration(q in joints_of(&robot::default_robot())) {
+        let model = robot::default_robot();
+        let conf = model.conf(&q).unwrap();
+        let target = model.fk(&q).unwrap();
+        // Seeding far away makes sure the configuration, not the seed, picks the branch.
+        let far = [2.5, -1.5, 1.0, -2.5, 2.0, -6.0];
+        let got = model.ik(&target, &IkRequest { conf: Some(conf), seed: Some(&far) }).unwrap();
+        let d: f64 = got.iter().zip(&q).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
+        prop_assert!(d < 1e-6, "conf {conf:?}: got {:?}, wanted {q:?}", got.to_vec());
+    }
+}
+
+#[test]
+fn unreachable_and_limit_errors_are_typed() {
+    let model = robot::default_robot();
+    let far = Pose::from_mm_wxyz([2000.0, 0.0, 600.0], [1.0, 0.0, 0.0, 0.0]).unwrap();
+    match model.ik(&far, &IkRequest::default()) {
+        Err(KinematicsError::Unreachable { distance_m, .. }) => assert!(distance_m > 1.0 && distance_m.is_finite()),
+        other => panic!("expected Unreachable, got {other:?}"),
+    }
+    // Reachable by the arm geometry, but only with axis 1 beyond ±165°.
+    let behind = model.fk(&[3.0, 0.0, 0.0, 0.0, 0.5, 0.0]).unwrap();
+    match model.ik_all(&behind, &IkRequest::default()) {
+        Err(KinematicsError::JointLimit { joint, min, max, .. }) => {
+            assert_eq!(joint, 0);
+            assert_eq!((min, max), (-2.879793, 2.879793));
+        }
+        other => panic!("expected JointLimit, got {other:?}"),
+    }
+    let home = model.fk(&[0.0; 6]).unwrap();
+    let conf = [2, 0, 0, 0];
+    match model.ik(&home, &IkRequest { conf: Some(conf), seed: None }) {
+        Err(KinematicsError::NoSolutionForConf { conf: c, available }) => {
+            assert_eq!(c, conf);
+            assert!(available > 0);
+        }
+        other => panic!("expected NoSolutionForConf, got {other:?}"),
+    }
+    let numerical = robot::builtin("ur5").unwrap();
+    let unreachable = Pose::from_mm_wxyz([3000.0, 0.0, 0.0], [1.0, 0.0, 0.0, 0.0]).unwrap();
+    let mut quick = numerical.clone();
+    quick.numerical.max_restarts = 3;
+    match quick.ik(&unreachable, &IkRequest::default()) {
+        Err(KinematicsError::NotConverged { position_error_m, .. }) => assert!(position_error_m > 1.0),
+        other => panic!("expected NotConverged, got {other:?}"),
+    }
+    assert!(matches!(
+        numerical.ik(&unreachable, &IkRequest { conf: Some([0, 0, 0, 0]), seed: None }),
+        Err(KinematicsError::NotApplicable { .. })
+    ));
+    assert!(matches!(model.ik(&far, &IkRequest { conf: None, seed: Some(&[0.0; 3]) }), Err(KinematicsError::JointCount { .. })));
+}
+
+#[test]
+fn scara_rejects_tilted_flanges() {
+    let model = robot::builtin("irb910sc").unwrap();
+    let tilted = Pose::from_mm_wxyz([400.0, 100.0, 100.0], [0.9, 0.1, 0.0, 0.0]).unwrap();
+    assert!(matches!(model.ik(&tilted, &IkRequest::default()), Err(KinematicsError::Unreachable { .. })));
+}
+
+#[test]
+fn planar_two_link_law_of_cosines() {
+    use rapidvc::kinematics::planar::two_link_ik;
+    let (l1, l2) = (0.4, 0.25);
+    for [q1, q2] in two_link_ik(l1, l2, 0.3, 0.35).unwrap() {
+        let x = l1 * q1.cos() + l2 * (q1 + q2).cos();
+        let y = l1 * q1.sin() + l2 * (q1 + q2).sin();
+        assert!((x - 0.3).abs() < 1e-12 && (y - 0.35).abs() < 1e-12);
+    }
+    assert!(two_link_ik(l1, l2, 0.7, 0.0).is_err());
+    assert!(two_link_ik(l1, l2, 0.1, 0.0).is_err());
+    assert!(two_link_ik(l1, l2, f64::NAN, 0.0).is_err());
+}
