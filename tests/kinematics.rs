@@ -37,12 +37,24 @@ fn check_same_fk(model: &RobotModel, other: &Chain, what: &str) {
     for q in samples(model, 500, 7) {
         let a = model.fk(&q).unwrap();
         let b = other.fk(&q).unwrap();
-        assert!(a.distance_m(&b) < 1e-9, "{what} {}: position differs by {} m at {q:?}", model.name, a.distance_m(&b));
-        assert!(a.angle_to_rad(&b) < 1e-9, "{what} {}: orientation differs by {} rad at {q:?}", model.name, a.angle_to_rad(&b));
+        assert!(
+            a.distance_m(&b) < 1e-9,
+            "{what} {}: position differs by {} m at {q:?}",
+            model.name,
+            a.distance_m(&b)
+        );
+        assert!(
+            a.angle_to_rad(&b) < 1e-9,
+            "{what} {}: orientation differs by {} rad at {q:?}",
+            model.name,
+            a.angle_to_rad(&b)
+        );
     }
 }
 
 #[test]
+// The golden orientation is the published six-digit robtarget, not an approximation of 1/√2 we chose.
+#[allow(clippy::approx_constant)]
 fn irb120_home_is_the_published_robtarget() {
     let model = robot::default_robot();
     let pose = model.fk(&[0.0; 6]).unwrap();
@@ -133,10 +145,18 @@ fn jacobian_matches_finite_differences() {
                 qh[k] += h;
                 let moved = model.fk(&qh).unwrap();
                 let v = (moved.translation - base.translation) / h;
-                let w = rapidvc::kinematics::rotation::rotation_vector(&(moved.rotation_matrix() * base.rotation_matrix().transpose())) / h;
+                let w = rapidvc::kinematics::rotation::rotation_vector(
+                    &(moved.rotation_matrix() * base.rotation_matrix().transpose()),
+                ) / h;
                 for r in 0..3 {
                     assert!((j[(r, k)] - v[r]).abs() < 1e-5, "{name} J[{r},{k}]");
-                    assert!((j[(r + 3, k)] - w[r]).abs() < 1e-5, "{name} J[{},{k}] {} vs {} {w:?} {q:?}", r + 3, j[(r + 3, k)], w[r]);
+                    assert!(
+                        (j[(r + 3, k)] - w[r]).abs() < 1e-5,
+                        "{name} J[{},{k}] {} vs {} {w:?} {q:?}",
+                        r + 3,
+                        j[(r + 3, k)],
+                        w[r]
+                    );
                 }
             }
         }
@@ -156,7 +176,11 @@ fn singularities_are_detected() {
     let q3 = -std::f64::consts::FRAC_PI_2 + (0.07f64).atan2(0.302);
     let report = model.singularity(&[0.0, 0.0, q3, 0.0, 0.5, 0.0]).unwrap();
     assert!(report.kinds.unwrap().shoulder, "{report:?}");
-    assert!(rapidvc::kinematics::singularity::manipulability(&model.jacobian(&[0.3, 0.2, 0.1, 0.5, 0.0, 0.2]).unwrap()) < 1e-9);
+    assert!(
+        rapidvc::kinematics::singularity::manipulability(
+            &model.jacobian(&[0.3, 0.2, 0.1, 0.5, 0.0, 0.2]).unwrap()
+        ) < 1e-9
+    );
 }
 
 #[test]

@@ -17,19 +17,46 @@ fn joints_of(model: &RobotModel) -> impl Strategy<Value = Vec<f64>> + use<> {
 /// Checks that every IK solution of FK(q) reproduces the pose and that one of them is `q` itself.
 fn check_round_trip(model: &RobotModel, q: &[f64]) -> Result<(), TestCaseError> {
     let target = model.fk(q).unwrap();
-    let request = IkRequest { conf: None, seed: Some(q) };
-    let solutions = model.ik_all(&target, &request).map_err(|e| TestCaseError::fail(format!("{}: {e} at {q:?}", model.name)))?;
+    let request = IkRequest {
+        conf: None,
+        seed: Some(q),
+    };
+    let solutions = model
+        .ik_all(&target, &request)
+        .map_err(|e| TestCaseError::fail(format!("{}: {e} at {q:?}", model.name)))?;
     prop_assert!(!solutions.is_empty());
     for s in &solutions {
         let reached = model.fk(s).unwrap();
-        prop_assert!(reached.distance_m(&target) < 1e-6, "{}: {} m", model.name, reached.distance_m(&target));
-        prop_assert!(reached.angle_to_rad(&target) < 1e-6, "{}: {} rad", model.name, reached.angle_to_rad(&target));
-        model.chain.check_limits(s).map_err(|e| TestCaseError::fail(e.to_string()))?;
+        prop_assert!(
+            reached.distance_m(&target) < 1e-6,
+            "{}: {} m",
+            model.name,
+            reached.distance_m(&target)
+        );
+        prop_assert!(
+            reached.angle_to_rad(&target) < 1e-6,
+            "{}: {} rad",
+            model.name,
+            reached.angle_to_rad(&target)
+        );
+        model
+            .chain
+            .check_limits(s)
+            .map_err(|e| TestCaseError::fail(e.to_string()))?;
     }
     if !matches!(model.solver, IkSolver::Numerical) {
         // The seed's own configuration is among the analytic solutions and comes first.
-        let d: f64 = solutions[0].iter().zip(q).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
-        prop_assert!(d < 1e-6, "{}: nearest solution {:?} is not the seed {q:?}", model.name, solutions[0].to_vec());
+        let d: f64 = solutions[0]
+            .iter()
+            .zip(q)
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0, f64::max);
+        prop_assert!(
+            d < 1e-6,
+            "{}: nearest solution {:?} is not the seed {q:?}",
+            model.name,
+            solutions[0].to_vec()
+        );
     }
     Ok(())
 }
@@ -39,8 +66,11 @@ macro_rules! round_trip {
         #[test]
         fn $test() {
             let model = robot::builtin($name).unwrap();
-            let mut runner = proptest::test_runner::TestRunner::new(ProptestConfig::with_cases($cases));
-            runner.run(&joints_of(&model), |q| check_round_trip(&model, &q)).unwrap();
+            let mut runner =
+                proptest::test_runner::TestRunner::new(ProptestConfig::with_cases($cases));
+            runner
+                .run(&joints_of(&model), |q| check_round_trip(&model, &q))
+                .unwrap();
         }
     };
 }
@@ -73,13 +103,17 @@ fn unreachable_and_limit_errors_are_typed() {
     let model = robot::default_robot();
     let far = Pose::from_mm_wxyz([2000.0, 0.0, 600.0], [1.0, 0.0, 0.0, 0.0]).unwrap();
     match model.ik(&far, &IkRequest::default()) {
-        Err(KinematicsError::Unreachable { distance_m, .. }) => assert!(distance_m > 1.0 && distance_m.is_finite()),
+        Err(KinematicsError::Unreachable { distance_m, .. }) => {
+            assert!(distance_m > 1.0 && distance_m.is_finite())
+        }
         other => panic!("expected Unreachable, got {other:?}"),
     }
     // Reachable by the arm geometry, but only with axis 1 beyond ±165°.
     let behind = model.fk(&[3.0, 0.0, 0.0, 0.0, 0.5, 0.0]).unwrap();
     match model.ik_all(&behind, &IkRequest::default()) {
-        Err(KinematicsError::JointLimit { joint, min, max, .. }) => {
+        Err(KinematicsError::JointLimit {
+            joint, min, max, ..
+        }) => {
             assert_eq!(joint, 0);
             assert_eq!((min, max), (-2.879793, 2.879793));
         }
@@ -87,7 +121,13 @@ fn unreachable_and_limit_errors_are_typed() {
     }
     let home = model.fk(&[0.0; 6]).unwrap();
     let conf = [2, 0, 0, 0];
-    match model.ik(&home, &IkRequest { conf: Some(conf), seed: None }) {
+    match model.ik(
+        &home,
+        &IkRequest {
+            conf: Some(conf),
+            seed: None,
+        },
+    ) {
         Err(KinematicsError::NoSolutionForConf { conf: c, available }) => {
             assert_eq!(c, conf);
             assert!(available > 0);
@@ -99,21 +139,41 @@ fn unreachable_and_limit_errors_are_typed() {
     let mut quick = numerical.clone();
     quick.numerical.max_restarts = 3;
     match quick.ik(&unreachable, &IkRequest::default()) {
-        Err(KinematicsError::NotConverged { position_error_m, .. }) => assert!(position_error_m > 1.0),
+        Err(KinematicsError::NotConverged {
+            position_error_m, ..
+        }) => assert!(position_error_m > 1.0),
         other => panic!("expected NotConverged, got {other:?}"),
     }
     assert!(matches!(
-        numerical.ik(&unreachable, &IkRequest { conf: Some([0, 0, 0, 0]), seed: None }),
+        numerical.ik(
+            &unreachable,
+            &IkRequest {
+                conf: Some([0, 0, 0, 0]),
+                seed: None
+            }
+        ),
         Err(KinematicsError::NotApplicable { .. })
     ));
-    assert!(matches!(model.ik(&far, &IkRequest { conf: None, seed: Some(&[0.0; 3]) }), Err(KinematicsError::JointCount { .. })));
+    assert!(matches!(
+        model.ik(
+            &far,
+            &IkRequest {
+                conf: None,
+                seed: Some(&[0.0; 3])
+            }
+        ),
+        Err(KinematicsError::JointCount { .. })
+    ));
 }
 
 #[test]
 fn scara_rejects_tilted_flanges() {
     let model = robot::builtin("irb910sc").unwrap();
     let tilted = Pose::from_mm_wxyz([400.0, 100.0, 100.0], [0.9, 0.1, 0.0, 0.0]).unwrap();
-    assert!(matches!(model.ik(&tilted, &IkRequest::default()), Err(KinematicsError::Unreachable { .. })));
+    assert!(matches!(
+        model.ik(&tilted, &IkRequest::default()),
+        Err(KinematicsError::Unreachable { .. })
+    ));
 }
 
 #[test]

@@ -5,10 +5,21 @@ use rapidvc::kinematics::rotation::*;
 use std::f64::consts::{FRAC_PI_2, PI};
 
 /// Checks that two unit quaternions are the same rotation and that `b` is canonical.
-fn check_same_rotation(a: &nalgebra::UnitQuaternion<f64>, b: &nalgebra::UnitQuaternion<f64>, tol: f64) {
-    assert!(angle_between(a, b) < tol, "rotations differ by {} rad", angle_between(a, b));
+fn check_same_rotation(
+    a: &nalgebra::UnitQuaternion<f64>,
+    b: &nalgebra::UnitQuaternion<f64>,
+    tol: f64,
+) {
+    assert!(
+        angle_between(a, b) < tol,
+        "rotations differ by {} rad",
+        angle_between(a, b)
+    );
     let w = quat_to_wxyz(b);
-    assert!(w[0] > 0.0 || (w[0] == 0.0 && w[1..].iter().find(|v| **v != 0.0).is_some_and(|v| *v > 0.0)), "not canonical: {w:?}");
+    assert!(
+        w[0] > 0.0 || (w[0] == 0.0 && w[1..].iter().find(|v| **v != 0.0).is_some_and(|v| *v > 0.0)),
+        "not canonical: {w:?}"
+    );
 }
 
 proptest! {

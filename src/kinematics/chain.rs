@@ -41,7 +41,12 @@ pub struct JointSpec {
 
 impl JointSpec {
     /// A revolute joint with limits in radians and a speed limit in rad/s.
-    pub fn revolute(name: impl Into<String>, min_rad: f64, max_rad: f64, max_velocity_rad_s: f64) -> Self {
+    pub fn revolute(
+        name: impl Into<String>,
+        min_rad: f64,
+        max_rad: f64,
+        max_velocity_rad_s: f64,
+    ) -> Self {
         JointSpec {
             name: name.into(),
             kind: JointKind::Revolute,
@@ -53,7 +58,12 @@ impl JointSpec {
     }
 
     /// A prismatic joint with limits in metres and a speed limit in m/s.
-    pub fn prismatic(name: impl Into<String>, min_m: f64, max_m: f64, max_velocity_m_s: f64) -> Self {
+    pub fn prismatic(
+        name: impl Into<String>,
+        min_m: f64,
+        max_m: f64,
+        max_velocity_m_s: f64,
+    ) -> Self {
         JointSpec {
             name: name.into(),
             kind: JointKind::Prismatic,
@@ -184,7 +194,13 @@ impl ChainBuilder {
     }
 
     /// Appends an active joint at `origin` moving about/along `axis` (normalised here) with `value = q + offset`.
-    pub fn joint(self, origin: &Pose, axis: Vector3<f64>, spec: JointSpec, offset: f64) -> Result<Self, KinematicsError> {
+    pub fn joint(
+        self,
+        origin: &Pose,
+        axis: Vector3<f64>,
+        spec: JointSpec,
+        offset: f64,
+    ) -> Result<Self, KinematicsError> {
         let index = self.chain.joints.len();
         let kind = spec.kind;
         let mut builder = self;
@@ -291,7 +307,10 @@ impl Chain {
             });
         }
         if let Some((joint, value)) = q.iter().enumerate().find(|(_, v)| !v.is_finite()) {
-            return Err(KinematicsError::NonFiniteJoint { joint, value: *value });
+            return Err(KinematicsError::NonFiniteJoint {
+                joint,
+                value: *value,
+            });
         }
         Ok(())
     }
@@ -383,7 +402,12 @@ impl Chain {
         for seg in &self.segments {
             t = t.mul(&seg.pre);
             out.push(t.p);
-            apply_motion(&mut t, &seg.axis, seg.kind, seg.multiplier * q[seg.joint] + seg.offset);
+            apply_motion(
+                &mut t,
+                &seg.axis,
+                seg.kind,
+                seg.multiplier * q[seg.joint] + seg.offset,
+            );
         }
         out.push(t.mul(&self.tip).p);
         Ok(out)

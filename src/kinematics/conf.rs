@@ -41,7 +41,9 @@ pub fn behind_lower_arm(p: &OpwParams, q: &[f64; 6]) -> bool {
 /// `cfx` of a joint vector.
 pub fn cfx(p: &OpwParams, q: &[f64; 6]) -> i32 {
     let wrist = p.sign_corrections[4] * (q[4] - p.offsets[4]) < 0.0;
-    (i32::from(behind_axis1(p, q)) << 2) | (i32::from(behind_lower_arm(p, q)) << 1) | i32::from(wrist)
+    (i32::from(behind_axis1(p, q)) << 2)
+        | (i32::from(behind_lower_arm(p, q)) << 1)
+        | i32::from(wrist)
 }
 
 /// `[cf1, cf4, cf6, cfx]` of a joint vector of an OPW arm.

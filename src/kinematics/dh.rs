@@ -44,14 +44,22 @@ fn tx_rx(a: f64, alpha: f64) -> Pose {
 }
 
 /// Builds the chain of a DH table; `tip` is a fixed transform after the last row (e.g. a flange offset).
-pub fn chain_from_dh(convention: DhConvention, rows: &[DhRow], tip: &Pose) -> Result<Chain, KinematicsError> {
+pub fn chain_from_dh(
+    convention: DhConvention,
+    rows: &[DhRow],
+    tip: &Pose,
+) -> Result<Chain, KinematicsError> {
     let mut b = ChainBuilder::new("base");
     for row in rows {
         let kind = row.joint.kind;
         match convention {
             DhConvention::Classic => {
                 // Rz(θ)·Tz(d) commute, so the motion comes first and Tz(d)·Tx(a)·Rx(α) follows as a fixed part.
-                let fixed_d = if kind == JointKind::Prismatic { 0.0 } else { row.d_m };
+                let fixed_d = if kind == JointKind::Prismatic {
+                    0.0
+                } else {
+                    row.d_m
+                };
                 let (origin, offset) = match kind {
                     JointKind::Revolute => (Pose::IDENTITY, row.offset),
                     JointKind::Prismatic => (Pose::IDENTITY, row.offset + row.d_m),

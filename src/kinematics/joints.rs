@@ -60,7 +60,11 @@ pub fn distance_sq(a: &[f64], b: &[f64]) -> f64 {
 /// Calls `f` with every copy of `q` shifted by multiples of 2π on revolute joints that stays within the limits.
 ///
 /// Returns the first limit violation `(joint, value)` when no copy fits.
-pub fn for_each_within_limits(q: &[f64], joints: &[JointSpec], mut f: impl FnMut(&[f64])) -> Result<(), (usize, f64)> {
+pub fn for_each_within_limits(
+    q: &[f64],
+    joints: &[JointSpec],
+    mut f: impl FnMut(&[f64]),
+) -> Result<(), (usize, f64)> {
     const TAU: f64 = std::f64::consts::TAU;
     let n = q.len().min(joints.len()).min(MAX_DOF);
     let mut options = [[0.0f64; 4]; MAX_DOF];

@@ -65,7 +65,11 @@ pub struct NumericalSolution {
 }
 
 #[inline]
-fn pose_error(target: &Pose, r: &nalgebra::Matrix3<f64>, p: &nalgebra::Vector3<f64>) -> Vector6<f64> {
+fn pose_error(
+    target: &Pose,
+    r: &nalgebra::Matrix3<f64>,
+    p: &nalgebra::Vector3<f64>,
+) -> Vector6<f64> {
     let ep = target.translation - p;
     let er = rotation_vector(&(target.rotation_matrix() * r.transpose()));
     Vector6::new(ep.x, ep.y, ep.z, er.x, er.y, er.z)
@@ -73,10 +77,19 @@ fn pose_error(target: &Pose, r: &nalgebra::Matrix3<f64>, p: &nalgebra::Vector3<f
 
 impl NumericalIk {
     /// Solves for the chain's tip at `target` (base frame), starting from `seed`.
-    pub fn solve(&self, chain: &Chain, target: &Pose, seed: &[f64]) -> Result<NumericalSolution, KinematicsError> {
+    pub fn solve(
+        &self,
+        chain: &Chain,
+        target: &Pose,
+        seed: &[f64],
+    ) -> Result<NumericalSolution, KinematicsError> {
         chain.check_joints(seed)?;
-        if !(target.translation.iter().all(|v| v.is_finite()) && target.rotation.coords.iter().all(|v| v.is_finite())) {
-            return Err(KinematicsError::NonFinite { what: "target pose" });
+        if !(target.translation.iter().all(|v| v.is_finite())
+            && target.rotation.coords.iter().all(|v| v.is_finite()))
+        {
+            return Err(KinematicsError::NonFinite {
+                what: "target pose",
+            });
         }
         let n = chain.dof();
         let joints = chain.joints();
@@ -139,13 +152,25 @@ impl NumericalIk {
                         dq[i] = if free[i] { cols[i].dot(&y) } else { 0.0 };
                     }
                     if n > 6 && self.nullspace_gain > 0.0 && err_sq > 1e-8 {
-                        add_nullspace(&cols, &free, n, lambda, &home, &q, self.nullspace_gain, &mut dq);
+                        add_nullspace(
+                            &cols,
+                            &free,
+                            n,
+                            lambda,
+                            &home,
+                            &q,
+                            self.nullspace_gain,
+                            &mut dq,
+                        );
                     }
                     // Freeze joints at a limit that the step pushes further out, then solve again.
                     let mut changed = false;
                     for i in 0..n {
                         let v = q[i] + dq[i];
-                        if free[i] && ((v < joints[i].min && q[i] <= joints[i].min + 1e-12) || (v > joints[i].max && q[i] >= joints[i].max - 1e-12)) {
+                        if free[i]
+                            && ((v < joints[i].min && q[i] <= joints[i].min + 1e-12)
+                                || (v > joints[i].max && q[i] >= joints[i].max - 1e-12))
+                        {
                             free[i] = false;
                             changed = true;
                         }
@@ -185,7 +210,13 @@ fn finite_range(min: f64, max: f64, kind: JointKind) -> (f64, f64) {
 }
 
 /// `(J_f·J_fᵀ + λ·I)⁻¹·e` over the free columns; `None` if the system is not positive definite.
-fn damped_solve(cols: &[Vector6<f64>; MAX_DOF], free: &[bool; MAX_DOF], n: usize, lambda: f64, e: &Vector6<f64>) -> Option<Vector6<f64>> {
+fn damped_solve(
+    cols: &[Vector6<f64>; MAX_DOF],
+    free: &[bool; MAX_DOF],
+    n: usize,
+    lambda: f64,
+    e: &Vector6<f64>,
+) -> Option<Vector6<f64>> {
     let mut a = Matrix6::identity() * lambda;
     for i in 0..n {
         if free[i] {
@@ -196,7 +227,16 @@ fn damped_solve(cols: &[Vector6<f64>; MAX_DOF], free: &[bool; MAX_DOF], n: usize
 }
 
 /// Adds `k·(I − J⁺·J)·(home − q)` restricted to the free joints, with the damped pseudo-inverse.
-fn add_nullspace(cols: &[Vector6<f64>; MAX_DOF], free: &[bool; MAX_DOF], n: usize, lambda: f64, home: &[f64; MAX_DOF], q: &[f64; MAX_DOF], gain: f64, dq: &mut [f64; MAX_DOF]) {
+fn add_nullspace(
+    cols: &[Vector6<f64>; MAX_DOF],
+    free: &[bool; MAX_DOF],
+    n: usize,
+    lambda: f64,
+    home: &[f64; MAX_DOF],
+    q: &[f64; MAX_DOF],
+    gain: f64,
+    dq: &mut [f64; MAX_DOF],
+) {
     let mut v = [0.0; MAX_DOF];
     let mut jv = Vector6::zeros();
     for i in 0..n {

@@ -82,7 +82,9 @@ impl OpwParams {
     pub fn validate(&self) -> Result<(), KinematicsError> {
         let lengths = [self.a1, self.a2, self.b, self.c1, self.c2, self.c3, self.c4];
         if lengths.iter().chain(&self.offsets).any(|v| !v.is_finite()) {
-            return Err(KinematicsError::NonFinite { what: "OPW parameters" });
+            return Err(KinematicsError::NonFinite {
+                what: "OPW parameters",
+            });
         }
         if self.c2 <= 0.0 || self.a2.hypot(self.c3) <= 0.0 {
             return Err(KinematicsError::NotApplicable {
@@ -90,7 +92,11 @@ impl OpwParams {
                 reason: "c2 and the upper arm length must be positive".into(),
             });
         }
-        if self.sign_corrections.iter().any(|s| *s != 1.0 && *s != -1.0) {
+        if self
+            .sign_corrections
+            .iter()
+            .any(|s| *s != 1.0 && *s != -1.0)
+        {
             return Err(KinematicsError::NotApplicable {
                 solver: "OPW",
                 reason: "sign corrections must be +1 or -1".into(),
@@ -111,7 +117,14 @@ impl OpwParams {
             at(0.0, 0.0, p.c3),
             at(0.0, 0.0, 0.0),
         ];
-        let axes = [Vector3::z(), Vector3::y(), Vector3::y(), Vector3::z(), Vector3::y(), Vector3::z()];
+        let axes = [
+            Vector3::z(),
+            Vector3::y(),
+            Vector3::y(),
+            Vector3::z(),
+            Vector3::y(),
+            Vector3::z(),
+        ];
         let mut b = ChainBuilder::new("base");
         for i in 0..6 {
             let s = p.sign_corrections[i];
@@ -177,7 +190,17 @@ impl OpwParams {
                 let (s1t, c1t) = t1.sin_cos();
                 let (s23, c23) = (t2 + t3).sin_cos();
                 // R₀₃ = Rz(θ1)·Ry(θ2+θ3); the wrist rotation R₃₆ = R₀₃ᵀ·R = Rz(θ4)·Ry(θ5)·Rz(θ6).
-                let r03 = Matrix3::new(c1t * c23, -s1t, c1t * s23, s1t * c23, c1t, s1t * s23, -s23, 0.0, c23);
+                let r03 = Matrix3::new(
+                    c1t * c23,
+                    -s1t,
+                    c1t * s23,
+                    s1t * c23,
+                    c1t,
+                    s1t * s23,
+                    -s23,
+                    0.0,
+                    c23,
+                );
                 let w = r03.transpose() * r;
                 let sb = w[(0, 2)].hypot(w[(1, 2)]);
                 let t5 = sb.atan2(w[(2, 2)]);

@@ -7,9 +7,16 @@ use nalgebra::Vector3;
 ///
 /// With `d² = x² + y²`, the law of cosines gives `cos q2 = (d² − l1² − l2²) / (2·l1·l2)`; then
 /// `q1 = atan2(y, x) − atan2(l2·sin q2, l1 + l2·cos q2)`. The first solution has `q2 ≥ 0`.
-pub fn two_link_ik(l1_m: f64, l2_m: f64, x_m: f64, y_m: f64) -> Result<[[f64; 2]; 2], KinematicsError> {
+pub fn two_link_ik(
+    l1_m: f64,
+    l2_m: f64,
+    x_m: f64,
+    y_m: f64,
+) -> Result<[[f64; 2]; 2], KinematicsError> {
     if ![l1_m, l2_m, x_m, y_m].iter().all(|v| v.is_finite()) {
-        return Err(KinematicsError::NonFinite { what: "planar target" });
+        return Err(KinematicsError::NonFinite {
+            what: "planar target",
+        });
     }
     let d_sq = x_m * x_m + y_m * y_m;
     let d = d_sq.sqrt();

@@ -203,7 +203,11 @@ pub fn rotation_vector(r: &Matrix3<f64>) -> Vector3<f64> {
 /// The rotation vector (axis times angle, angle in `[0, π]`) of a unit quaternion.
 pub fn quat_rotation_vector(q: &UnitQuaternion<f64>) -> Vector3<f64> {
     let c = q.quaternion().coords; // [x, y, z, w]
-    let (v, w) = if c[3] < 0.0 { (-c.xyz(), -c[3]) } else { (c.xyz(), c[3]) };
+    let (v, w) = if c[3] < 0.0 {
+        (-c.xyz(), -c[3])
+    } else {
+        (c.xyz(), c[3])
+    };
     let s = v.norm();
     if s < 1e-300 {
         return Vector3::zeros();

@@ -20,7 +20,13 @@ pub fn manipulability(j: &Matrix6xX<f64>) -> f64 {
 
 /// The singular values of the Jacobian, largest first.
 pub fn singular_values(j: &Matrix6xX<f64>) -> Vec<f64> {
-    let mut s: Vec<f64> = j.clone().svd(false, false).singular_values.iter().copied().collect();
+    let mut s: Vec<f64> = j
+        .clone()
+        .svd(false, false)
+        .singular_values
+        .iter()
+        .copied()
+        .collect();
     s.sort_by(|a, b| b.total_cmp(a));
     s
 }
@@ -28,7 +34,9 @@ pub fn singular_values(j: &Matrix6xX<f64>) -> Vec<f64> {
 /// The smallest singular value over the task directions the chain can span (min(6, dof) of them).
 pub fn sigma_min(j: &Matrix6xX<f64>) -> f64 {
     let s = singular_values(j);
-    s.get(s.len().min(6).saturating_sub(1)).copied().unwrap_or(0.0)
+    s.get(s.len().min(6).saturating_sub(1))
+        .copied()
+        .unwrap_or(0.0)
 }
 
 /// Which classic singularities of a 6R spherical-wrist arm are near.
@@ -50,7 +58,12 @@ impl SingularityKind {
 }
 
 /// The classic singularities of an OPW arm at `q`, with an angle tolerance (rad) and a distance tolerance (m).
-pub fn opw_singularities(p: &OpwParams, q: &[f64; 6], angle_tol_rad: f64, distance_tol_m: f64) -> SingularityKind {
+pub fn opw_singularities(
+    p: &OpwParams,
+    q: &[f64; 6],
+    angle_tol_rad: f64,
+    distance_tol_m: f64,
+) -> SingularityKind {
     let theta: [f64; 6] = std::array::from_fn(|i| p.sign_corrections[i] * (q[i] - p.offsets[i]));
     let wrist = theta[4].sin().abs() < angle_tol_rad;
     // Wrist centre distance from axis 1 in the arm plane, plus the lateral offset b.
@@ -59,5 +72,9 @@ pub fn opw_singularities(p: &OpwParams, q: &[f64; 6], angle_tol_rad: f64, distan
     let shoulder = Vector3::new(forward, p.b, 0.0).norm() < distance_tol_m;
     let e = wrap_pi(theta[2] + p.a2.atan2(p.c3));
     let elbow = e.sin().abs() < angle_tol_rad;
-    SingularityKind { wrist, shoulder, elbow }
+    SingularityKind {
+        wrist,
+        shoulder,
+        elbow,
+    }
 }

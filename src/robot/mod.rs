@@ -19,12 +19,36 @@ use crate::kinematics::KinematicsError;
 
 /// The models shipped in `robots/`: name, sidecar TOML, URDF.
 const BUILTIN: [(&str, &str, &str); 6] = [
-    ("irb120", include_str!("../../robots/irb120.toml"), include_str!("../../robots/irb120.urdf")),
-    ("irb140", include_str!("../../robots/irb140.toml"), include_str!("../../robots/irb140.urdf")),
-    ("irb2400", include_str!("../../robots/irb2400.toml"), include_str!("../../robots/irb2400.urdf")),
-    ("irb910sc", include_str!("../../robots/irb910sc.toml"), include_str!("../../robots/irb910sc.urdf")),
-    ("ur5", include_str!("../../robots/ur5.toml"), include_str!("../../robots/ur5.urdf")),
-    ("panda", include_str!("../../robots/panda.toml"), include_str!("../../robots/panda.urdf")),
+    (
+        "irb120",
+        include_str!("../../robots/irb120.toml"),
+        include_str!("../../robots/irb120.urdf"),
+    ),
+    (
+        "irb140",
+        include_str!("../../robots/irb140.toml"),
+        include_str!("../../robots/irb140.urdf"),
+    ),
+    (
+        "irb2400",
+        include_str!("../../robots/irb2400.toml"),
+        include_str!("../../robots/irb2400.urdf"),
+    ),
+    (
+        "irb910sc",
+        include_str!("../../robots/irb910sc.toml"),
+        include_str!("../../robots/irb910sc.urdf"),
+    ),
+    (
+        "ur5",
+        include_str!("../../robots/ur5.toml"),
+        include_str!("../../robots/ur5.urdf"),
+    ),
+    (
+        "panda",
+        include_str!("../../robots/panda.toml"),
+        include_str!("../../robots/panda.urdf"),
+    ),
 ];
 
 /// The name of the default robot.
@@ -44,7 +68,9 @@ pub enum RobotError {
     #[error("sidecar {file}: {message}")]
     Sidecar { file: String, message: String },
     /// Xacro input.
-    #[error("xacro is not supported: expand the file with `xacro model.urdf.xacro > model.urdf` first")]
+    #[error(
+        "xacro is not supported: expand the file with `xacro model.urdf.xacro > model.urdf` first"
+    )]
     Xacro,
     /// The URDF is not well-formed XML or does not match the URDF schema.
     #[error("URDF syntax: {message}")]
@@ -53,7 +79,9 @@ pub enum RobotError {
     #[error("URDF joint `{joint}` has unknown type `{joint_type}`")]
     UnknownJointType { joint: String, joint_type: String },
     /// A URDF joint type that a serial arm model cannot use.
-    #[error("URDF joint `{joint}` has type `{joint_type}`, which is not supported (revolute, continuous, prismatic, fixed only)")]
+    #[error(
+        "URDF joint `{joint}` has type `{joint_type}`, which is not supported (revolute, continuous, prismatic, fixed only)"
+    )]
     UnsupportedJointType { joint: String, joint_type: String },
     /// A joint names a link that does not exist.
     #[error("URDF joint `{joint}` refers to missing link `{link}`")]
@@ -92,7 +120,9 @@ pub enum RobotError {
     #[error("URDF joint `{joint}`: {what}")]
     BadLimit { joint: String, what: &'static str },
     /// A mimic joint follows a joint that is not an active joint of the chain.
-    #[error("URDF mimic joint `{joint}` follows `{leader}`, which is not an active joint of the chain")]
+    #[error(
+        "URDF mimic joint `{joint}` follows `{leader}`, which is not an active joint of the chain"
+    )]
     MimicOutsideChain { joint: String, leader: String },
     /// The sidecar's numbers do not fit the URDF chain.
     #[error("sidecar {file}: {message}")]
@@ -137,7 +167,10 @@ fn read(path: &Path) -> Result<String, RobotError> {
 /// `tip` overrides the tip link (default: the sidecar's `tip_link`, else `tool0`, `flange` or the only leaf).
 pub fn load(spec: &str, tip: Option<&str>) -> Result<RobotModel, RobotError> {
     let path = Path::new(spec);
-    let ext = path.extension().and_then(|e| e.to_str()).map(str::to_ascii_lowercase);
+    let ext = path
+        .extension()
+        .and_then(|e| e.to_str())
+        .map(str::to_ascii_lowercase);
     let model = match ext.as_deref() {
         Some("toml") => {
             let toml_text = read(path)?;

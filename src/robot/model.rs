@@ -2,16 +2,18 @@
 
 use nalgebra::{Matrix6xX, Vector3};
 
+use super::RobotError;
 use super::sidecar::Sidecar;
 use super::urdf::UrdfTree;
-use super::RobotError;
 use crate::kinematics::chain::{Chain, JointKind};
 use crate::kinematics::conf::{confdata, confdata_generic};
 use crate::kinematics::joints::{JointVector, distance_sq, for_each_within_limits};
 use crate::kinematics::numerical::NumericalIk;
 use crate::kinematics::opw::OpwParams;
 use crate::kinematics::planar::ScaraParams;
-use crate::kinematics::singularity::{SIGMA_MIN_THRESHOLD, SingularityKind, opw_singularities, sigma_min};
+use crate::kinematics::singularity::{
+    SIGMA_MIN_THRESHOLD, SingularityKind, opw_singularities, sigma_min,
+};
 use crate::kinematics::{KinematicsError, Pose};
 
 /// Position, speed, acceleration and jerk limits of one axis, in SI units (rad or m based).
@@ -98,19 +100,30 @@ fn choose_tip(tree: &UrdfTree) -> Result<String, RobotError> {
     }
     match tree.leaves().as_slice() {
         [one] => Ok(one.clone()),
-        leaves => Err(RobotError::AmbiguousTip { leaves: leaves.to_vec() }),
+        leaves => Err(RobotError::AmbiguousTip {
+            leaves: leaves.to_vec(),
+        }),
     }
 }
 
 impl RobotModel {
     /// A model from sidecar text and the URDF text it refers to.
-    pub fn from_sidecar_str(file: &str, toml_text: &str, urdf_text: &str) -> Result<Self, RobotError> {
+    pub fn from_sidecar_str(
+        file: &str,
+        toml_text: &str,
+        urdf_text: &str,
+    ) -> Result<Self, RobotError> {
         let sidecar = Sidecar::parse(file, toml_text)?;
         Self::from_sidecar(file, sidecar, urdf_text, None)
     }
 
     /// A model from a parsed sidecar and URDF text; `tip` overrides the sidecar's tip link.
-    pub fn from_sidecar(file: &str, sidecar: Sidecar, urdf_text: &str, tip: Option<&str>) -> Result<Self, RobotError> {
+    pub fn from_sidecar(
+        file: &str,
+        sidecar: Sidecar,
+        urdf_text: &str,
+        tip: Option<&str>,
+    ) -> Result<Self, RobotError> {
         let tree = UrdfTree::parse(urdf_text)?;
         let tip = match tip.or(sidecar.tip_link.as_deref()) {
             Some(t) => t.to_string(),
@@ -126,11 +139,16 @@ impl RobotModel {
             ("home", sidecar.home.len()),
             ("axes.acceleration", sidecar.axes.acceleration.len()),
             ("axes.jerk", sidecar.axes.jerk.len()),
-            ("axes.velocity", sidecar.axes.velocity.as_ref().map_or(n, Vec::len)),
+            (
+                "axes.velocity",
+                sidecar.axes.velocity.as_ref().map_or(n, Vec::len),
+            ),
         ];
         for (what, len) in lens {
             if len != n {
-                return Err(mismatch(format!("`{what}` has {len} entries but the chain has {n} joints")));
+                return Err(mismatch(format!(
+                    "`{what}` has {len} entries but the chain has {n} joints"
+                )));
             }
         }
         let mut axes = Vec::with_capacity(n);
@@ -148,26 +166,52 @@ impl RobotModel {
                 jerk: to_si(spec.kind, sidecar.axes.jerk[i]),
             };
             if !(axis.velocity > 0.0 && axis.acceleration > 0.0 && axis.jerk > 0.0) {
-                return Err(mismatch(format!("axis {} needs positive velocity, acceleration and jerk limits", i + 1)));
+                return Err(mismatch(format!(
+                    "axis {} needs positive velocity, acceleration and jerk limits",
+                    i + 1
+                )));
             }
             axes.push(axis);
         }
-        let home_si: Vec<f64> = chain.joints().iter().zip(&sidecar.home).map(|(s, v)| to_si(s.kind, *v)).collect();
-        chain.check_limits(&home_si).map_err(|e| mismatch(format!("home position: {e}")))?;
-        let home = JointVector::from_slice(&home_si).ok_or(KinematicsError::TooManyJoints { dof: n, max: crate::kinematics::chain::MAX_DOF })?;
+        let home_si: Vec<f64> = chain
+            .joints()
+            .iter()
+            .zip(&sidecar.home)
+            .map(|(s, v)| to_si(s.kind, *v))
+            .collect();
+        chain
+            .check_limits(&home_si)
+            .map_err(|e| mismatch(format!("home position: {e}")))?;
+        let home = JointVector::from_slice(&home_si).ok_or(KinematicsError::TooManyJoints {
+            dof: n,
+            max: crate::kinematics::chain::MAX_DOF,
+        })?;
         let solver = match (sidecar.opw, sidecar.scara) {
-            (Some(_), Some(_)) => return Err(mismatch("give either [opw] or [scara], not both".into())),
+            (Some(_), Some(_)) => {
+                return Err(mismatch("give either [opw] or [scara], not both".into()));
+            }
             (Some(p), None) => {
                 p.validate()?;
                 if n != 6 || chain.joints().iter().any(|j| j.kind != JointKind::Revolute) {
-                    return Err(mismatch("[opw] needs a chain of six revolute joints".into()));
+                    return Err(mismatch(
+                        "[opw] needs a chain of six revolute joints".into(),
+                    ));
                 }
                 IkSolver::Opw(p)
             }
             (None, Some(s)) => {
                 let kinds: Vec<JointKind> = chain.joints().iter().map(|j| j.kind).collect();
-                if kinds != [JointKind::Revolute, JointKind::Revolute, JointKind::Prismatic, JointKind::Revolute] {
-                    return Err(mismatch("[scara] needs joints revolute, revolute, prismatic, revolute".into()));
+                if kinds
+                    != [
+                        JointKind::Revolute,
+                        JointKind::Revolute,
+                        JointKind::Prismatic,
+                        JointKind::Revolute,
+                    ]
+                {
+                    return Err(mismatch(
+                        "[scara] needs joints revolute, revolute, prismatic, revolute".into(),
+                    ));
                 }
                 IkSolver::Scara(s)
             }
@@ -191,7 +235,11 @@ impl RobotModel {
     /// A model from a bare URDF: numerical IK, home at zero (clamped into the limits), and default
     /// dynamics (acceleration = 5 × speed per second, jerk = 20 × acceleration per second; speed
     /// 1 rad/s or 1 m/s where the URDF gives none). TCP speed defaults to 10 m/s.
-    pub fn from_urdf_str(urdf_text: &str, base: Option<&str>, tip: Option<&str>) -> Result<Self, RobotError> {
+    pub fn from_urdf_str(
+        urdf_text: &str,
+        base: Option<&str>,
+        tip: Option<&str>,
+    ) -> Result<Self, RobotError> {
         let tree = UrdfTree::parse(urdf_text)?;
         let tip = match tip {
             Some(t) => t.to_string(),
@@ -202,7 +250,11 @@ impl RobotModel {
             .joints()
             .iter()
             .map(|j| {
-                let velocity = if j.max_velocity.is_finite() { j.max_velocity } else { 1.0 };
+                let velocity = if j.max_velocity.is_finite() {
+                    j.max_velocity
+                } else {
+                    1.0
+                };
                 AxisLimits {
                     kind: j.kind,
                     min: j.min,
@@ -213,8 +265,15 @@ impl RobotModel {
                 }
             })
             .collect();
-        let home_si: Vec<f64> = chain.joints().iter().map(|j| 0.0f64.clamp(j.min, j.max)).collect();
-        let home = JointVector::from_slice(&home_si).ok_or(KinematicsError::TooManyJoints { dof: home_si.len(), max: crate::kinematics::chain::MAX_DOF })?;
+        let home_si: Vec<f64> = chain
+            .joints()
+            .iter()
+            .map(|j| 0.0f64.clamp(j.min, j.max))
+            .collect();
+        let home = JointVector::from_slice(&home_si).ok_or(KinematicsError::TooManyJoints {
+            dof: home_si.len(),
+            max: crate::kinematics::chain::MAX_DOF,
+        })?;
         Ok(RobotModel {
             name: tree.name.clone(),
             description: format!("URDF model `{}`", tree.name),
@@ -236,7 +295,11 @@ impl RobotModel {
     pub fn mid_range(&self) -> JointVector {
         let mut q = JointVector::zeros(self.dof());
         for (v, a) in q.iter_mut().zip(&self.axes) {
-            *v = if a.min.is_finite() && a.max.is_finite() { 0.5 * (a.min + a.max) } else { 0.0 };
+            *v = if a.min.is_finite() && a.max.is_finite() {
+                0.5 * (a.min + a.max)
+            } else {
+                0.0
+            };
         }
         q
     }
@@ -261,7 +324,14 @@ impl RobotModel {
         let q6: [f64; 6] = q.try_into().ok()?;
         match &self.solver {
             IkSolver::Opw(p) => Some(confdata(p, &q6)),
-            _ if self.chain.joints().iter().all(|j| j.kind == JointKind::Revolute) => Some(confdata_generic(&q6)),
+            _ if self
+                .chain
+                .joints()
+                .iter()
+                .all(|j| j.kind == JointKind::Revolute) =>
+            {
+                Some(confdata_generic(&q6))
+            }
             _ => None,
         }
     }
@@ -284,7 +354,11 @@ impl RobotModel {
     /// Calls `f` with every analytic solution within the joint limits (all branches and ±360° copies).
     ///
     /// Returns `Ok(count)`, or the reason there are none. Only for analytic solvers.
-    pub fn for_each_solution(&self, flange: &Pose, mut f: impl FnMut(&[f64])) -> Result<usize, KinematicsError> {
+    pub fn for_each_solution(
+        &self,
+        flange: &Pose,
+        mut f: impl FnMut(&[f64]),
+    ) -> Result<usize, KinematicsError> {
         let joints = self.chain.joints();
         let mut count = 0;
         let mut first_violation: Option<(usize, f64)> = None;
@@ -321,7 +395,10 @@ impl RobotModel {
             IkSolver::Numerical => {
                 return Err(KinematicsError::NotApplicable {
                     solver: "analytic IK",
-                    reason: format!("`{}` has no closed-form solver; use the numerical one", self.name),
+                    reason: format!(
+                        "`{}` has no closed-form solver; use the numerical one",
+                        self.name
+                    ),
                 });
             }
         }
@@ -342,7 +419,11 @@ impl RobotModel {
     /// Every solution within the limits, nearest to the seed (default: home) first.
     ///
     /// For numerical models this is the one solution the solver finds.
-    pub fn ik_all(&self, flange: &Pose, request: &IkRequest<'_>) -> Result<Vec<JointVector>, KinematicsError> {
+    pub fn ik_all(
+        &self,
+        flange: &Pose,
+        request: &IkRequest<'_>,
+    ) -> Result<Vec<JointVector>, KinematicsError> {
         if let Some(seed) = request.seed {
             self.chain.check_joints(seed)?;
         }
@@ -370,7 +451,11 @@ impl RobotModel {
 
     /// The one solution the controller would take: matching `conf` if given, nearest to the seed
     /// (default: home) otherwise or among several matches. Allocation-free for analytic solvers.
-    pub fn ik(&self, flange: &Pose, request: &IkRequest<'_>) -> Result<JointVector, KinematicsError> {
+    pub fn ik(
+        &self,
+        flange: &Pose,
+        request: &IkRequest<'_>,
+    ) -> Result<JointVector, KinematicsError> {
         if let Some(seed) = request.seed {
             self.chain.check_joints(seed)?;
         }
@@ -379,11 +464,19 @@ impl RobotModel {
             if request.conf.is_some() {
                 return Err(KinematicsError::NotApplicable {
                     solver: "configuration selection",
-                    reason: format!("`{}` has no analytic solver, so its branches cannot be enumerated", self.name),
+                    reason: format!(
+                        "`{}` has no analytic solver, so its branches cannot be enumerated",
+                        self.name
+                    ),
                 });
             }
-            let start = request.seed.map_or(self.mid_range(), |s| JointVector::from_slice(s).unwrap_or(self.home));
-            return self.numerical.solve(&self.chain, flange, &start).map(|s| s.q);
+            let start = request.seed.map_or(self.mid_range(), |s| {
+                JointVector::from_slice(s).unwrap_or(self.home)
+            });
+            return self
+                .numerical
+                .solve(&self.chain, flange, &start)
+                .map(|s| s.q);
         }
         let mut best: Option<(f64, JointVector)> = None;
         let mut matched_none = true;
@@ -401,7 +494,10 @@ impl RobotModel {
         })?;
         match (best, request.conf) {
             (Some((_, q)), _) => Ok(q),
-            (None, Some(conf)) if matched_none => Err(KinematicsError::NoSolutionForConf { conf, available: total }),
+            (None, Some(conf)) if matched_none => Err(KinematicsError::NoSolutionForConf {
+                conf,
+                available: total,
+            }),
             (None, _) => Err(KinematicsError::Unreachable {
                 reason: "no solution",
                 distance_m: 0.0,

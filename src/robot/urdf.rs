@@ -9,11 +9,19 @@ use std::collections::{HashMap, HashSet};
 use nalgebra::Vector3;
 
 use super::RobotError;
+use crate::kinematics::Pose;
 use crate::kinematics::chain::{Chain, ChainBuilder, JointKind, JointSpec};
 use crate::kinematics::rotation::euler_zyx_to_matrix;
-use crate::kinematics::Pose;
 
-const KNOWN_JOINT_TYPES: [&str; 7] = ["revolute", "continuous", "prismatic", "fixed", "floating", "planar", "spherical"];
+const KNOWN_JOINT_TYPES: [&str; 7] = [
+    "revolute",
+    "continuous",
+    "prismatic",
+    "fixed",
+    "floating",
+    "planar",
+    "spherical",
+];
 
 /// The kinematic tree of a URDF, checked: one root, every link with at most one parent joint, no cycles.
 #[derive(Debug, Clone)]
@@ -72,18 +80,24 @@ impl UrdfTree {
     /// Parses and checks URDF text.
     pub fn parse(text: &str) -> Result<Self, RobotError> {
         prescan(text)?;
-        let robot = urdf_rs::read_from_string(text).map_err(|e| RobotError::UrdfSyntax { message: e.to_string() })?;
+        let robot = urdf_rs::read_from_string(text).map_err(|e| RobotError::UrdfSyntax {
+            message: e.to_string(),
+        })?;
         let mut links = HashSet::new();
         for link in &robot.links {
             if !links.insert(link.name.clone()) {
-                return Err(RobotError::DuplicateLink { link: link.name.clone() });
+                return Err(RobotError::DuplicateLink {
+                    link: link.name.clone(),
+                });
             }
         }
         let mut joint_names = HashSet::new();
         let mut parent_joint: HashMap<String, usize> = HashMap::new();
         for (index, joint) in robot.joints.iter().enumerate() {
             if !joint_names.insert(joint.name.clone()) {
-                return Err(RobotError::DuplicateJoint { joint: joint.name.clone() });
+                return Err(RobotError::DuplicateJoint {
+                    joint: joint.name.clone(),
+                });
             }
             for link in [&joint.parent.link, &joint.child.link] {
                 if !links.contains(link) {
@@ -106,7 +120,9 @@ impl UrdfTree {
             let mut current = link.name.as_str();
             while let Some(&j) = parent_joint.get(current) {
                 if !seen.insert(current) {
-                    return Err(RobotError::Cycle { link: current.to_string() });
+                    return Err(RobotError::Cycle {
+                        link: current.to_string(),
+                    });
                 }
                 current = robot.joints[j].parent.link.as_str();
             }
@@ -142,7 +158,12 @@ impl UrdfTree {
 
     /// The leaf links (no child joint), in file order.
     pub fn leaves(&self) -> Vec<String> {
-        let parents: HashSet<&str> = self.robot.joints.iter().map(|j| j.parent.link.as_str()).collect();
+        let parents: HashSet<&str> = self
+            .robot
+            .joints
+            .iter()
+            .map(|j| j.parent.link.as_str())
+            .collect();
         self.robot
             .links
             .iter()
@@ -156,7 +177,9 @@ impl UrdfTree {
         let base = base.unwrap_or(&self.root);
         for link in [base, tip] {
             if !self.has_link(link) {
-                return Err(RobotError::UnknownLink { link: link.to_string() });
+                return Err(RobotError::UnknownLink {
+                    link: link.to_string(),
+                });
             }
         }
         let mut path = Vec::new();
@@ -195,7 +218,9 @@ impl UrdfTree {
                     builder = builder.fixed(&origin);
                     continue;
                 }
-                urdf_rs::JointType::Revolute | urdf_rs::JointType::Continuous => JointKind::Revolute,
+                urdf_rs::JointType::Revolute | urdf_rs::JointType::Continuous => {
+                    JointKind::Revolute
+                }
                 urdf_rs::JointType::Prismatic => JointKind::Prismatic,
                 ref other => {
                     return Err(RobotError::UnsupportedJointType {
@@ -205,19 +230,30 @@ impl UrdfTree {
                 }
             };
             if !(axis.iter().all(|v| v.is_finite()) && axis.norm() > 1e-12) {
-                return Err(RobotError::BadAxis { joint: joint.name.clone() });
+                return Err(RobotError::BadAxis {
+                    joint: joint.name.clone(),
+                });
             }
             let bad = |what: &'static str| RobotError::BadLimit {
                 joint: joint.name.clone(),
                 what,
             };
             if let Some(mimic) = &joint.mimic {
-                let (leader, multiplier, offset) = self.resolve_mimic(&mimic.joint, mimic.multiplier.unwrap_or(1.0), mimic.offset.unwrap_or(0.0), &joint.name)?;
-                let index = *active.get(leader).ok_or_else(|| RobotError::MimicOutsideChain {
-                    joint: joint.name.clone(),
-                    leader: leader.to_string(),
-                })?;
-                builder = builder.driven(&origin, axis, kind, index, multiplier, offset).map_err(RobotError::Kinematics)?;
+                let (leader, multiplier, offset) = self.resolve_mimic(
+                    &mimic.joint,
+                    mimic.multiplier.unwrap_or(1.0),
+                    mimic.offset.unwrap_or(0.0),
+                    &joint.name,
+                )?;
+                let index = *active
+                    .get(leader)
+                    .ok_or_else(|| RobotError::MimicOutsideChain {
+                        joint: joint.name.clone(),
+                        leader: leader.to_string(),
+                    })?;
+                builder = builder
+                    .driven(&origin, axis, kind, index, multiplier, offset)
+                    .map_err(RobotError::Kinematics)?;
                 continue;
             }
             let limit = &joint.limit;
@@ -229,11 +265,17 @@ impl UrdfTree {
                     return Err(bad("lower limit above upper limit"));
                 }
                 if limit.lower == 0.0 && limit.upper == 0.0 {
-                    return Err(bad("missing <limit lower upper> (a revolute or prismatic joint needs its range)"));
+                    return Err(bad(
+                        "missing <limit lower upper> (a revolute or prismatic joint needs its range)",
+                    ));
                 }
                 (limit.lower, limit.upper)
             };
-            let max_velocity = if limit.velocity > 0.0 { limit.velocity } else { f64::INFINITY };
+            let max_velocity = if limit.velocity > 0.0 {
+                limit.velocity
+            } else {
+                f64::INFINITY
+            };
             let spec = JointSpec {
                 name: joint.name.clone(),
                 kind,
@@ -242,13 +284,21 @@ impl UrdfTree {
                 max_velocity,
                 continuous,
             };
-            builder = builder.joint(&origin, axis, spec, 0.0).map_err(RobotError::Kinematics)?;
+            builder = builder
+                .joint(&origin, axis, spec, 0.0)
+                .map_err(RobotError::Kinematics)?;
         }
         Ok(builder.build(&Pose::IDENTITY, tip))
     }
 
     /// Follows mimic joints of mimic joints to the driving joint, composing the linear maps.
-    fn resolve_mimic<'a>(&'a self, leader: &'a str, multiplier: f64, offset: f64, joint: &str) -> Result<(&'a str, f64, f64), RobotError> {
+    fn resolve_mimic<'a>(
+        &'a self,
+        leader: &'a str,
+        multiplier: f64,
+        offset: f64,
+        joint: &str,
+    ) -> Result<(&'a str, f64, f64), RobotError> {
         let (mut leader, mut multiplier, mut offset) = (leader, multiplier, offset);
         for _ in 0..self.robot.joints.len() {
             let Some(lead) = self.robot.joints.iter().find(|j| j.name == leader) else {
@@ -267,14 +317,19 @@ impl UrdfTree {
                 }
             }
         }
-        Err(RobotError::Cycle { link: joint.to_string() })
+        Err(RobotError::Cycle {
+            link: joint.to_string(),
+        })
     }
 }
 
 /// A URDF `origin`: translation plus roll-pitch-yaw about fixed x, y, z, i.e. `Rz(yaw)·Ry(pitch)·Rx(roll)`.
 fn urdf_pose(pose: &urdf_rs::Pose) -> Pose {
     let [roll, pitch, yaw] = pose.rpy.0;
-    Pose::from_matrix_parts(&euler_zyx_to_matrix(yaw, pitch, roll), Vector3::from(pose.xyz.0))
+    Pose::from_matrix_parts(
+        &euler_zyx_to_matrix(yaw, pitch, roll),
+        Vector3::from(pose.xyz.0),
+    )
 }
 
 #[cfg(test)]
