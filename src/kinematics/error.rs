@@ -10,7 +10,7 @@ pub enum KinematicsError {
     #[error("expected {expected} joint values, got {got}")]
     JointCount { expected: usize, got: usize },
     /// A joint value is NaN or infinite.
-    #[error("joint {joint} has a non-finite value {value}")]
+    #[error("axis {} has a non-finite value {value}", joint + 1)]
     NonFiniteJoint { joint: usize, value: f64 },
     /// A pose or quaternion contains NaN or infinite numbers.
     #[error("the {what} contains a non-finite number")]
@@ -25,7 +25,8 @@ pub enum KinematicsError {
         distance_m: f64,
     },
     /// Every solution violates a joint limit; this names the first violated limit of the best candidate.
-    #[error("joint {joint} would be at {value:.6}, outside its limits [{min:.6}, {max:.6}]")]
+    /// `joint` is the 0-based index; messages count axes from 1.
+    #[error("axis {} would be at {value:.6}, outside its limits [{min:.6}, {max:.6}] (rad or m)", joint + 1)]
     JointLimit {
         joint: usize,
         value: f64,

@@ -124,13 +124,29 @@ impl RobotModel {
         urdf_text: &str,
         tip: Option<&str>,
     ) -> Result<Self, RobotError> {
+        let mut sidecar = sidecar;
         let tree = UrdfTree::parse(urdf_text)?;
-        let tip = match tip.or(sidecar.tip_link.as_deref()) {
+        let model_tip = match sidecar.tip_link.as_deref() {
             Some(t) => t.to_string(),
             None => choose_tip(&tree)?,
         };
+        let tip = tip.map_or(model_tip.clone(), str::to_string);
         let chain = tree.chain(sidecar.base_link.as_deref(), &tip)?;
         let n = chain.dof();
+        if tip != model_tip {
+            // Another tip link: the analytic solvers describe the flange only, and a shorter chain
+            // uses the first entries of the per-axis tables.
+            sidecar.opw = None;
+            sidecar.scara = None;
+            if n < sidecar.home.len() {
+                sidecar.home.truncate(n);
+                sidecar.axes.acceleration.truncate(n);
+                sidecar.axes.jerk.truncate(n);
+                if let Some(v) = sidecar.axes.velocity.as_mut() {
+                    v.truncate(n);
+                }
+            }
+        }
         let mismatch = |message: String| RobotError::Mismatch {
             file: file.to_string(),
             message,
