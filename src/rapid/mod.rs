@@ -4,4 +4,5 @@ pub mod ast;
 pub mod check;
 pub mod diag;
 pub mod parser;
+pub mod print;
 pub mod source;
