@@ -126,7 +126,7 @@ pub fn check_paths_with(paths: &[PathBuf], syntax_only: bool, opts: &CheckOption
         if diagnostics.iter().any(|d| d.is_error()) {
             opts.require_main = false;
         }
-        let (_program, check_diags) = check_loaded(&units, &opts);
+        let (_program, check_diags) = check_loaded(&map, &units, &opts);
         diagnostics.extend(check_diags);
     }
     diag::sort(&mut diagnostics);

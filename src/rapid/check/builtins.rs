@@ -486,6 +486,11 @@ impl BuiltinTable {
         self.data_index.get(name).and_then(|&i| self.data.get(i))
     }
 
+    /// Predefined data by an already lower-cased name.
+    pub fn data_folded(&self, key: &str) -> Option<&PredefinedData> {
+        self.data_index.get_folded(key).and_then(|&i| self.data.get(i))
+    }
+
     pub fn instructions(&self) -> &[Signature] {
         &self.instructions
     }

@@ -2,9 +2,10 @@
 //! expression and call. Linear in the size of the program; lookups do not allocate.
 
 use super::builtins::{
+    self,
     BuiltinTable, Mode, ParamGroup, ParamSig, ParamType, PredefStorage, RoutineClass, Signature,
 };
-use super::names::{NameMap, suggest};
+use super::names::{NameMap, suggest, with_folded};
 use super::program::*;
 use super::types::{Field, Known, Ty, TypeDef, TypeId, TypeKind, TypeTable, ValueClass};
 use super::{CheckOptions, PackPolicy, TaskInput};
@@ -163,8 +164,9 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
             return *id;
         }
         if let Some(id) = self.types.lookup(&name.name) {
-            if let Some(pack) = self.types.get(id).pack.clone()
-                && !self.pack_ok(&pack, &name.name, name.span)
+            let bt = self.bt;
+            if let Some(pack) = &bt.types.get(id).pack
+                && !self.pack_ok(pack, &name.name, name.span)
             {
                 return TypeId::ERROR;
             }
@@ -435,7 +437,7 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
         self.routines.push(RoutineSym {
             name: r.name.name.clone(),
             kind,
-            sig: Signature {
+            sig: std::sync::Arc::new(Signature {
                 name: r.name.name.clone(),
                 class: if kind == RoutineKind::Func {
                     RoutineClass::Function
@@ -445,7 +447,7 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
                 params,
                 returns,
                 pack: String::new(),
-            },
+            }),
             module,
             local: r.local,
             decl: r.name.span,
@@ -1065,66 +1067,83 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
     }
 
     /// Resolves a data name; `None` if it is unknown (no diagnostic yet).
+    /// Resolves a data name; `Err(None)` if it is unknown (no diagnostic yet), `Err(Some(..))`
+    /// if it names a routine. The name is case-folded once for all scopes.
     fn lookup_data(&mut self, cx: &Cx<'_>, name: &Ident) -> Result<DataRef, Option<Symbol>> {
-        if let Some(rc) = &cx.routine {
-            if rc.for_vars.iter().rev().any(|v| v.eq_name(&name.name)) {
-                return Ok(DataRef {
-                    ty: Ty::scalar(self.k.num),
-                    root: Root::ForVar,
-                });
-            }
-            if let Some(l) = rc.locals.get(&name.name) {
-                return Ok(DataRef {
+        if let Some(rc) = &cx.routine
+            && rc.for_vars.iter().rev().any(|v| v.eq_name(&name.name))
+        {
+            return Ok(DataRef {
+                ty: Ty::scalar(self.k.num),
+                root: Root::ForVar,
+            });
+        }
+        enum Found<'b> {
+            Data(DataRef),
+            Routine(Symbol),
+            Predef(&'b builtins::PredefinedData),
+            None,
+        }
+        let bt = self.bt;
+        let found = with_folded(&name.name, |key| {
+            if let Some(l) = cx.routine.as_ref().and_then(|rc| rc.locals.get_folded(key)) {
+                return Found::Data(DataRef {
                     ty: l.ty,
                     root: l.root,
                 });
             }
-        }
-        let sym = self
-            .locals
-            .get(cx.module)
-            .and_then(|m| m.get(&name.name))
-            .or_else(|| self.globals.get(&name.name))
-            .copied();
-        match sym {
-            Some(Symbol::Data(id)) => {
-                let d = &self.data[id.0 as usize];
-                let root = match d.storage {
-                    Storage::Var => Root::Var,
-                    Storage::Pers => Root::Pers,
-                    Storage::Const => Root::Const,
-                };
-                return Ok(DataRef { ty: d.ty, root });
+            let sym = self
+                .locals
+                .get(cx.module)
+                .and_then(|m| m.get_folded(key))
+                .or_else(|| self.globals.get_folded(key));
+            match sym {
+                Some(Symbol::Data(id)) => {
+                    let d = &self.data[id.0 as usize];
+                    let root = match d.storage {
+                        Storage::Var => Root::Var,
+                        Storage::Pers => Root::Pers,
+                        Storage::Const => Root::Const,
+                    };
+                    return Found::Data(DataRef { ty: d.ty, root });
+                }
+                Some(s @ Symbol::Routine(_)) => return Found::Routine(*s),
+                None => {}
             }
-            Some(s @ Symbol::Routine(_)) => return Err(Some(s)),
-            None => {}
-        }
-        if let Some(&i) = self.signals.get(&name.name) {
-            return Ok(DataRef {
-                ty: Ty::scalar(self.io_signals[i].ty),
-                root: Root::Var,
-            });
-        }
-        if let Some(p) = self.bt.data(&name.name) {
-            let (pack, ty, storage, readonly) = (p.pack.clone(), p.ty, p.storage, p.readonly);
-            if !self.pack_ok(&pack, &name.name, name.span) {
-                return Ok(DataRef {
-                    ty: Ty::ERROR,
-                    root: Root::Const,
+            if let Some(&i) = self.signals.get_folded(key) {
+                return Found::Data(DataRef {
+                    ty: Ty::scalar(self.io_signals[i].ty),
+                    root: Root::Var,
                 });
             }
-            let root = match (storage, readonly) {
-                (_, true) => Root::ReadOnly,
-                (PredefStorage::Const, _) => Root::Const,
-                (PredefStorage::Var, _) => Root::Var,
-                (PredefStorage::Pers, _) => Root::Pers,
-            };
-            return Ok(DataRef {
-                ty: Ty::scalar(ty),
-                root,
-            });
+            match bt.data_folded(key) {
+                Some(p) => Found::Predef(p),
+                None => Found::None,
+            }
+        });
+        match found {
+            Found::Data(d) => Ok(d),
+            Found::Routine(s) => Err(Some(s)),
+            Found::None => Err(None),
+            Found::Predef(p) => {
+                if p.pack != "base" && !self.pack_ok(&p.pack, &name.name, name.span) {
+                    return Ok(DataRef {
+                        ty: Ty::ERROR,
+                        root: Root::Const,
+                    });
+                }
+                let root = match (p.storage, p.readonly) {
+                    (_, true) => Root::ReadOnly,
+                    (PredefStorage::Const, _) => Root::Const,
+                    (PredefStorage::Var, _) => Root::Var,
+                    (PredefStorage::Pers, _) => Root::Pers,
+                };
+                Ok(DataRef {
+                    ty: Ty::scalar(p.ty),
+                    root,
+                })
+            }
         }
-        Err(None)
     }
 
     fn unknown_data(&mut self, cx: &Cx<'_>, name: &Ident) {
@@ -1472,7 +1491,7 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
             }
             return expected;
         }
-        let Some(fields) = self.types.fields(expected.id).map(|f| f.to_vec()) else {
+        let Some(nfields) = self.types.fields(expected.id).map(|f| f.len()) else {
             let tn = self.types.name(expected.id).to_string();
             self.emit(
                 Diagnostic::error(
@@ -1484,9 +1503,12 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
             );
             return Ty::ERROR;
         };
-        if fields.len() != elems.len() {
+        if nfields != elems.len() {
             let tn = self.types.name(expected.id).to_string();
-            let list: Vec<String> = fields
+            let list: Vec<String> = self
+                .types
+                .fields(expected.id)
+                .unwrap_or_default()
                 .iter()
                 .map(|f| format!("{} {}", self.types.name(f.ty), f.name))
                 .collect();
@@ -1496,7 +1518,7 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
                     span,
                     format!(
                         "`{tn}` has {} components but the aggregate has {}",
-                        fields.len(),
+                        nfields,
                         elems.len()
                     ),
                 )
@@ -1509,8 +1531,13 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
             }
             return expected;
         }
-        for (f, el) in fields.iter().zip(elems) {
-            let ft = Ty::scalar(f.ty);
+        for (i, el) in elems.iter().enumerate() {
+            let fty = self
+                .types
+                .fields(expected.id)
+                .and_then(|f| f.get(i))
+                .map_or(TypeId::ERROR, |f| f.ty);
+            let ft = Ty::scalar(fty);
             let t = self.expr(cx, el, Some(ft));
             self.expect(t, ft, el.span);
         }
@@ -1558,7 +1585,7 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
             return Ty::scalar(sig.returns.unwrap_or(TypeId::ERROR));
         }
         if let Some(sig) = self.bt.function(&name.name) {
-            if !self.pack_ok(&sig.pack.clone(), &sig.name.clone(), name.span) {
+            if sig.pack != "base" && !self.pack_ok(&sig.pack, &sig.name, name.span) {
                 self.loose_args(cx, args);
                 return Ty::ERROR;
             }
@@ -1618,7 +1645,7 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
             return;
         }
         if let Some(sig) = self.bt.instruction(&name.name) {
-            if !self.pack_ok(&sig.pack.clone(), &sig.name.clone(), name.span) {
+            if sig.pack != "base" && !self.pack_ok(&sig.pack, &sig.name, name.span) {
                 self.loose_args(cx, args);
                 return;
             }
@@ -1688,7 +1715,15 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
         call_span: Span,
     ) {
         let groups = &sig.params;
-        let mut used: Vec<Option<(Span, String)>> = vec![None; groups.len()];
+        // Which group got an argument (and under which name); on the stack for ordinary signatures.
+        let mut used_buf: [Option<(Span, &str)>; 32] = [None; 32];
+        let mut used_vec;
+        let used: &mut [Option<(Span, &str)>] = if groups.len() <= used_buf.len() {
+            &mut used_buf[..groups.len()]
+        } else {
+            used_vec = vec![None; groups.len()];
+            &mut used_vec
+        };
         let mut next_required = 0usize;
         for a in args {
             match &a.kind {
@@ -1710,7 +1745,7 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
                         }
                         continue;
                     };
-                    let given = name.as_ref().map(|n| n.name.clone()).unwrap_or_default();
+                    let given = name.as_ref().map(|n| n.name.as_str()).unwrap_or("");
                     used[next_required] = Some((a.span, given));
                     next_required += 1;
                     let p = match name {
@@ -1725,15 +1760,14 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
                         }
                         None => self.pick_alternative(cx, g, value),
                     };
-                    let p = p.clone();
-                    self.arg_value(cx, &p, value, sig);
+                    self.arg_value(cx, p, value, sig);
                 }
                 ArgKind::Optional { name, value } => {
                     let found = groups.iter().enumerate().find_map(|(gi, g)| {
                         g.alternatives
                             .iter()
                             .find(|p| p.optional && name.eq_name(&p.name))
-                            .map(|p| (gi, p.clone()))
+                            .map(|p| (gi, p))
                     });
                     let Some((gi, p)) = found else {
                         self.unknown_optional(sig, name, groups);
@@ -1744,7 +1778,7 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
                         }
                         continue;
                     };
-                    self.mark_used(&mut used, gi, name, a.span, sig, groups);
+                    self.mark_used(used, gi, name, a.span, sig, groups);
                     match (p.switch, value) {
                         (true, Some(v)) => {
                             self.emit(
@@ -1766,7 +1800,7 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
                                 .with_help(format!("write `\\{}:=value`", p.name)),
                             );
                         }
-                        (false, Some(v)) => self.arg_value(cx, &p, v, sig),
+                        (false, Some(v)) => self.arg_value(cx, p, v, sig),
                         (true, None) => {}
                     }
                 }
@@ -1778,7 +1812,7 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
                             .map(|_| gi)
                     });
                     match found {
-                        Some(gi) => self.mark_used(&mut used, gi, name, a.span, sig, groups),
+                        Some(gi) => self.mark_used(used, gi, name, a.span, sig, groups),
                         None => self.unknown_optional(sig, name, groups),
                     }
                     let ok = cx
@@ -1791,6 +1825,13 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
                     }
                 }
             }
+        }
+        if groups
+            .iter()
+            .zip(used.iter())
+            .all(|(g, u)| g.optional() || u.is_some())
+        {
+            return;
         }
         let missing: Vec<&str> = groups
             .iter()
@@ -1819,17 +1860,16 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
         }
     }
 
-    fn mark_used(
+    fn mark_used<'n>(
         &mut self,
-        used: &mut [Option<(Span, String)>],
+        used: &mut [Option<(Span, &'n str)>],
         gi: usize,
-        name: &Ident,
+        name: &'n Ident,
         span: Span,
         sig: &Signature,
         groups: &[ParamGroup],
     ) {
-        if let Some((first, first_name)) = &used[gi] {
-            let first = *first;
+        if let Some((first, first_name)) = used[gi] {
             if first_name.eq_ignore_ascii_case(&name.name) {
                 self.emit(
                     Diagnostic::error(
@@ -1859,7 +1899,7 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
                 );
             }
         }
-        used[gi] = Some((span, name.name.clone()));
+        used[gi] = Some((span, &name.name));
     }
 
     fn unknown_optional(&mut self, sig: &Signature, name: &Ident, groups: &[ParamGroup]) {

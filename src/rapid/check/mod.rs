@@ -35,6 +35,7 @@ pub use program::{
 use crate::rapid::ast::{Item, SourceUnit, Storage};
 use crate::rapid::diag::Diagnostic;
 use crate::rapid::parser::LoadedUnit;
+use crate::rapid::source::SourceMap;
 use builtins::BuiltinTable;
 use names::NameMap;
 
@@ -86,20 +87,67 @@ pub fn check_program(units: &[SourceUnit]) -> (CheckedProgram, Vec<Diagnostic>) 
     )
 }
 
-/// Checks loaded files grouped by their task (files outside a backup's `TASKn` folders form `T_ROB1`).
+/// Groups loaded files into tasks and checks them.
+///
+/// Files of a controller backup (`RAPID/TASKn/{PROGMOD,SYSMOD}`) form the task of their folder.
+/// Other files are grouped by directory into one task (`T_ROB1`), except when several of a
+/// directory's files declare `PROC main`: then every file that is not a system module is a program
+/// of its own, joined by the directory's system modules (`SYSMODULE`, loaded in every task), so
+/// that a folder of example programs, or a driver whose servers run in separate tasks, checks as
+/// it runs.
 pub fn check_loaded(
+    map: &SourceMap,
     units: &[LoadedUnit],
     opts: &CheckOptions,
 ) -> (CheckedProgram, Vec<Diagnostic>) {
     let mut tasks: Vec<TaskInput<'_>> = Vec::new();
+    let mut loose: Vec<(std::path::PathBuf, Vec<&LoadedUnit>)> = Vec::new();
     for u in units {
-        let name = u.task.as_deref().unwrap_or(DEFAULT_TASK);
-        match tasks.iter_mut().find(|t| t.name.eq_ignore_ascii_case(name)) {
-            Some(t) => t.units.push(&u.unit),
-            None => tasks.push(TaskInput {
-                name: name.to_string(),
-                units: vec![&u.unit],
-            }),
+        match &u.task {
+            Some(name) => match tasks.iter_mut().find(|t| t.name.eq_ignore_ascii_case(name)) {
+                Some(t) => t.units.push(&u.unit),
+                None => tasks.push(TaskInput {
+                    name: name.clone(),
+                    units: vec![&u.unit],
+                }),
+            },
+            None => {
+                let dir = map
+                    .get(u.file)
+                    .and_then(|f| f.path.parent().map(|p| p.to_path_buf()))
+                    .unwrap_or_default();
+                match loose.iter_mut().find(|(d, _)| *d == dir) {
+                    Some((_, v)) => v.push(u),
+                    None => loose.push((dir, vec![u])),
+                }
+            }
+        }
+    }
+    let has_main = |u: &LoadedUnit| {
+        u.unit.modules.iter().flat_map(|m| &m.items).any(|i| {
+            matches!(i, Item::Routine(r) if r.name.eq_name("main") && r.kind == crate::rapid::ast::RoutineKind::Proc)
+        })
+    };
+    for (_, group) in loose {
+        if group.iter().filter(|u| has_main(u)).count() <= 1 {
+            tasks.push(TaskInput {
+                name: DEFAULT_TASK.to_string(),
+                units: group.iter().map(|u| &u.unit).collect(),
+            });
+            continue;
+        }
+        let is_sys = |u: &LoadedUnit| !u.unit.modules.is_empty() && u.unit.modules.iter().all(|m| m.is_system());
+        let shared: Vec<&SourceUnit> = group.iter().filter(|u| is_sys(u) && !has_main(u)).map(|u| &u.unit).collect();
+        for m in group.iter().copied().filter(|u| !is_sys(u) || has_main(u)) {
+            let name = map
+                .get(m.file)
+                .and_then(|f| f.path.file_stem())
+                .and_then(|s| s.to_str())
+                .unwrap_or(DEFAULT_TASK)
+                .to_string();
+            let mut units = vec![&m.unit];
+            units.extend(shared.iter().copied());
+            tasks.push(TaskInput { name, units });
         }
     }
     check_tasks(&tasks, opts)

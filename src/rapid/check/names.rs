@@ -70,6 +70,11 @@ impl<V> NameMap<V> {
         with_folded(name, |k| self.map.get(k))
     }
 
+    /// Lookup with a key that is already lower-case (see [`with_folded`]).
+    pub fn get_folded(&self, key: &str) -> Option<&V> {
+        self.map.get(key)
+    }
+
     pub fn get_mut(&mut self, name: &str) -> Option<&mut V> {
         with_folded(name, |k| self.map.get_mut(k))
     }

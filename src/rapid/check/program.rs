@@ -48,7 +48,8 @@ pub enum RoutineKind {
 pub struct RoutineSym {
     pub name: String,
     pub kind: RoutineKind,
-    pub sig: Signature,
+    /// Shared so that checking a call does not copy the parameter list.
+    pub sig: std::sync::Arc<Signature>,
     pub module: usize,
     pub local: bool,
     pub decl: Span,
