@@ -1,0 +1,546 @@
+//! The calculator: validates the input, solves every DoF (step 1), finds the synchronised duration
+//! avoiding blocked intervals, and fits each DoF to it (step 2).
+
+use crate::brake::{self, Brake};
+use crate::candidates::Candidates;
+use crate::error::OtgError;
+use crate::input::{ControlInterface, DurationDiscretization, Input, Synchronization};
+use crate::position3::Problem;
+use crate::profile::{Limits, Profile, Shape, State, check_jerk_profile, jerk_profile_within_limits};
+use crate::trajectory::Trajectory;
+use crate::{position2, position3, velocity};
+
+/// A duration interval `(lo, hi)` in which a DoF has no valid profile, with the profile at `hi`.
+#[derive(Debug, Clone, Copy)]
+struct Interval {
+    lo: f64,
+    hi: f64,
+    hi_profile: Profile,
+}
+
+/// Step-1 result of one DoF: its fastest profile and its blocked intervals (durations include the brake).
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Block {
+    min: Profile,
+    t_min: f64,
+    intervals: [Option<Interval>; 2],
+    brake: Brake,
+    problem: Problem,
+    acc_steps: bool,
+    interface: ControlInterface,
+}
+
+impl Block {
+    fn is_blocked(&self, t: f64) -> bool {
+        self.intervals.iter().flatten().any(|iv| t > iv.lo && t < iv.hi)
+    }
+}
+
+/// A reusable trajectory calculator for a fixed number of DoFs.
+#[derive(Debug, Clone)]
+pub struct Otg {
+    dofs: usize,
+    delta_time_s: f64,
+    blocks: Vec<Block>,
+    candidates: Candidates,
+    // Online state for `update`.
+    online_input: Option<Input>,
+    online_time_s: f64,
+    online_trajectory: Trajectory,
+}
+
+/// Result of one [`Otg::update`] cycle.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum UpdateStatus {
+    /// The trajectory is still running.
+    Working,
+    /// The target state has been reached.
+    Finished,
+}
+
+/// State for the next control cycle, written by [`Otg::update`].
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Output {
+    pub new_position: Vec<f64>,
+    pub new_velocity: Vec<f64>,
+    pub new_acceleration: Vec<f64>,
+    pub new_jerk: Vec<f64>,
+    /// Time since the last calculation, in seconds.
+    pub time_s: f64,
+    /// Whether this cycle started a new calculation.
+    pub new_calculation: bool,
+    /// Duration of the trajectory currently followed.
+    pub duration_s: f64,
+}
+
+impl Output {
+    /// Copies the new state into the input's current state, for the next cycle.
+    pub fn pass_to_input(&self, input: &mut Input) {
+        input.current_position.clone_from(&self.new_position);
+        input.current_velocity.clone_from(&self.new_velocity);
+        input.current_acceleration.clone_from(&self.new_acceleration);
+    }
+}
+
+impl Otg {
+    /// A calculator for `dofs` DoFs with control cycle `delta_time_s` (used by discrete durations and
+    /// `update`).
+    pub fn new(dofs: usize, delta_time_s: f64) -> Otg {
+        Otg {
+            dofs,
+            delta_time_s,
+            blocks: Vec::with_capacity(dofs),
+            candidates: Candidates::new(),
+            online_input: None,
+            online_time_s: 0.0,
+            online_trajectory: Trajectory::default(),
+        }
+    }
+
+    /// Number of DoFs this calculator was made for.
+    pub fn dofs(&self) -> usize {
+        self.dofs
+    }
+
+    /// Calculates the trajectory for `input` into `trajectory`, reusing its buffers.
+    pub fn calculate(&mut self, input: &Input, trajectory: &mut Trajectory) -> Result<(), OtgError> {
+        validate(input, self.dofs)?;
+        if input.duration_discretization == DurationDiscretization::Discrete
+            && !(self.delta_time_s.is_finite() && self.delta_time_s > 0.0)
+        {
+            return Err(OtgError::InvalidOption {
+                field: "delta_time",
+                value: self.delta_time_s,
+                requirement: "discrete durations need a positive control cycle",
+            });
+        }
+        self.blocks.clear();
+        trajectory.independent_min_durations.clear();
+        for dof in 0..self.dofs {
+            let block = solve_dof(input, dof, &mut self.candidates)?;
+            trajectory.independent_min_durations.push(block.t_min);
+            self.blocks.push(block);
+        }
+        trajectory.profiles.clear();
+        let min_duration = input.minimum_duration.unwrap_or(0.0);
+        let discrete = (input.duration_discretization == DurationDiscretization::Discrete).then_some(self.delta_time_s);
+
+        if input.synchronization == Synchronization::None {
+            let mut duration: f64 = 0.0;
+            for (dof, block) in self.blocks.iter().enumerate() {
+                let t = sync_time(std::slice::from_ref(block), min_duration, discrete);
+                let pr = fit(block, t, dof)?;
+                duration = duration.max(pr.duration());
+                trajectory.profiles.push(pr);
+            }
+            trajectory.duration = duration;
+            return Ok(());
+        }
+
+        let t_sync = sync_time(&self.blocks, min_duration, discrete);
+        trajectory.duration = t_sync;
+        if input.synchronization == Synchronization::Phase
+            && let Some(()) = phase_synchronize(&self.blocks, t_sync, trajectory)
+        {
+            return Ok(());
+        }
+        trajectory.profiles.clear();
+        for (dof, block) in self.blocks.iter().enumerate() {
+            let rests = block.problem.target.v == 0.0 && block.problem.target.a == 0.0;
+            let pr = if input.synchronization == Synchronization::TimeIfNecessary && rests {
+                block.min
+            } else {
+                fit(block, t_sync, dof)?
+            };
+            trajectory.profiles.push(pr);
+        }
+        Ok(())
+    }
+
+    /// One control cycle of online use: recalculates when the input changed, then advances by the
+    /// control cycle and writes the new state.
+    pub fn update(&mut self, input: &Input, output: &mut Output) -> Result<UpdateStatus, OtgError> {
+        if !(self.delta_time_s.is_finite() && self.delta_time_s > 0.0) {
+            return Err(OtgError::InvalidOption {
+                field: "delta_time",
+                value: self.delta_time_s,
+                requirement: "online updates need a positive control cycle",
+            });
+        }
+        output.new_calculation = false;
+        if self.online_input.as_ref() != Some(input) {
+            let mut traj = std::mem::take(&mut self.online_trajectory);
+            let res = self.calculate(input, &mut traj);
+            self.online_trajectory = traj;
+            res?;
+            self.online_input = Some(input.clone());
+            self.online_time_s = 0.0;
+            output.new_calculation = true;
+        }
+        self.online_time_s += self.delta_time_s;
+        let t = self.online_time_s;
+        let traj = &self.online_trajectory;
+        output.new_position.resize(self.dofs, 0.0);
+        output.new_velocity.resize(self.dofs, 0.0);
+        output.new_acceleration.resize(self.dofs, 0.0);
+        output.new_jerk.resize(self.dofs, 0.0);
+        for (i, pr) in traj.profiles.iter().enumerate() {
+            let s = pr.at_time(t);
+            output.new_position[i] = s.position;
+            output.new_velocity[i] = s.velocity;
+            output.new_acceleration[i] = s.acceleration;
+            output.new_jerk[i] = s.jerk;
+        }
+        output.time_s = t;
+        output.duration_s = traj.duration;
+        // The stored input follows the trajectory so that passing the output back is no change.
+        if let Some(stored) = self.online_input.as_mut() {
+            output.pass_to_input(stored);
+        }
+        Ok(if t >= traj.duration {
+            UpdateStatus::Finished
+        } else {
+            UpdateStatus::Working
+        })
+    }
+}
+
+fn limits_of(input: &Input, dof: usize) -> Limits {
+    let v_max = input.max_velocity[dof];
+    let a_max = input.max_acceleration[dof];
+    Limits {
+        v_max,
+        v_min: input.min_velocity.as_ref().map_or(-v_max, |v| v[dof]),
+        a_max,
+        a_min: input.min_acceleration.as_ref().map_or(-a_max, |a| a[dof]),
+        j_max: input.max_jerk[dof],
+    }
+}
+
+fn validate(input: &Input, dofs: usize) -> Result<(), OtgError> {
+    let vectors: [(&'static str, &[f64]); 9] = [
+        ("current_position", &input.current_position),
+        ("current_velocity", &input.current_velocity),
+        ("current_acceleration", &input.current_acceleration),
+        ("target_position", &input.target_position),
+        ("target_velocity", &input.target_velocity),
+        ("target_acceleration", &input.target_acceleration),
+        ("max_velocity", &input.max_velocity),
+        ("max_acceleration", &input.max_acceleration),
+        ("max_jerk", &input.max_jerk),
+    ];
+    for (field, v) in vectors {
+        if v.len() != dofs {
+            return Err(OtgError::DofMismatch {
+                field,
+                expected: dofs,
+                got: v.len(),
+            });
+        }
+        for (dof, &value) in v.iter().enumerate() {
+            let infinite_jerk_ok = field == "max_jerk" && value == f64::INFINITY;
+            if !value.is_finite() && !infinite_jerk_ok {
+                return Err(OtgError::NonFinite { field, dof, value });
+            }
+        }
+    }
+    for (field, v) in [("min_velocity", &input.min_velocity), ("min_acceleration", &input.min_acceleration)] {
+        if let Some(v) = v {
+            if v.len() != dofs {
+                return Err(OtgError::DofMismatch {
+                    field,
+                    expected: dofs,
+                    got: v.len(),
+                });
+            }
+            for (dof, &value) in v.iter().enumerate() {
+                if !value.is_finite() {
+                    return Err(OtgError::NonFinite { field, dof, value });
+                }
+                if !(value < 0.0) {
+                    return Err(OtgError::InvalidLimit {
+                        field,
+                        dof,
+                        value,
+                        requirement: "minimum limits must be negative",
+                    });
+                }
+            }
+        }
+    }
+    if let Some(t) = input.minimum_duration
+        && !(t.is_finite() && t >= 0.0)
+    {
+        return Err(OtgError::InvalidOption {
+            field: "minimum_duration",
+            value: t,
+            requirement: "must be a finite, non-negative number of seconds",
+        });
+    }
+    for dof in 0..dofs {
+        let l = limits_of(input, dof);
+        for (field, value) in [("max_velocity", l.v_max), ("max_acceleration", l.a_max), ("max_jerk", l.j_max)] {
+            if !(value > 0.0) {
+                return Err(OtgError::InvalidLimit {
+                    field,
+                    dof,
+                    value,
+                    requirement: "maximum limits must be positive",
+                });
+            }
+        }
+        let vf = input.target_velocity[dof];
+        let af = input.target_acceleration[dof];
+        if input.control_interface == ControlInterface::Position {
+            if vf > l.v_max || vf < l.v_min {
+                return Err(OtgError::TargetOutsideLimits {
+                    field: "target_velocity",
+                    dof,
+                    value: vf,
+                    limit: if vf > l.v_max { l.v_max } else { l.v_min },
+                });
+            }
+        }
+        if af > l.a_max || af < l.a_min {
+            return Err(OtgError::TargetOutsideLimits {
+                field: "target_acceleration",
+                dof,
+                value: af,
+                limit: if af > l.a_max { l.a_max } else { l.a_min },
+            });
+        }
+        // A non-zero target acceleration must have been built up from zero at full jerk at best, so
+        // the velocity just before the target passed through this value; it must be within limits.
+        if l.j_max.is_finite() && input.control_interface == ControlInterface::Position && af != 0.0 {
+            let v_after = vf - af * af.abs() / (2.0 * l.j_max);
+            if v_after > l.v_max || v_after < l.v_min {
+                return Err(OtgError::TargetOutsideLimits {
+                    field: "target_velocity",
+                    dof,
+                    value: v_after,
+                    limit: if v_after > l.v_max { l.v_max } else { l.v_min },
+                });
+            }
+        }
+        if !l.j_max.is_finite() && af != 0.0 {
+            return Err(OtgError::TargetOutsideLimits {
+                field: "target_acceleration",
+                dof,
+                value: af,
+                limit: 0.0,
+            });
+        }
+    }
+    Ok(())
+}
+
+/// Step 1 for one DoF: brake, time-optimal profile and blocked intervals.
+fn solve_dof(input: &Input, dof: usize, cand: &mut Candidates) -> Result<Block, OtgError> {
+    let lim = limits_of(input, dof);
+    let interface = input.control_interface;
+    let acc_steps = !lim.j_max.is_finite();
+    let start = State {
+        p: input.current_position[dof],
+        v: input.current_velocity[dof],
+        a: if acc_steps { 0.0 } else { input.current_acceleration[dof] },
+    };
+    let target = State {
+        p: input.target_position[dof],
+        v: input.target_velocity[dof],
+        a: input.target_acceleration[dof],
+    };
+    let brake = match (interface, acc_steps) {
+        (ControlInterface::Position, false) => brake::position_third_order(start, &lim),
+        (ControlInterface::Position, true) => brake::position_second_order(start, &lim),
+        (ControlInterface::Velocity, false) => brake::velocity_third_order(start, &lim),
+        (ControlInterface::Velocity, true) => Brake::default(),
+    };
+    let after = brake.apply(start, acc_steps);
+    let problem = Problem {
+        start: after,
+        target,
+        lim,
+    };
+    cand.clear();
+    match (interface, acc_steps) {
+        (ControlInterface::Position, false) => position3::step1(&problem, cand),
+        (ControlInterface::Position, true) => position2::step1(&problem, cand),
+        (ControlInterface::Velocity, _) => velocity::step1(&problem, cand),
+    }
+    if cand.len() == 0 {
+        // A target equal to the start needs no motion at all.
+        if let Some(pr) = check_jerk_profile(after, target, &lim, [0.0; 7], [0.0; 7], Shape::Uddu, interface == ControlInterface::Position) {
+            cand.push(pr);
+        }
+    }
+    cand.sort_by_duration();
+    let list = cand.as_slice();
+    let Some(first) = list.first() else {
+        return Err(OtgError::NoProfile { dof });
+    };
+    let offset = brake.duration();
+    let attach = |pr: &Profile| {
+        let mut pr = *pr;
+        pr.brake_t = brake.t;
+        pr.brake_j = brake.j;
+        pr.brake_a = brake.acc;
+        pr.brake_start = start;
+        pr.acc_steps = acc_steps;
+        pr
+    };
+    let min = attach(first);
+    let mut intervals = [None, None];
+    // Valid durations come in pairs around each blocked interval; the fastest stands alone.
+    let rest = &list[1..];
+    let pairs = rest.len() / 2;
+    for k in 0..pairs.min(2) {
+        let (lo, hi) = if rest.len() % 2 == 0 {
+            (&rest[2 * k], &rest[2 * k + 1])
+        } else {
+            (&rest[2 * k + 1], &rest[2 * k + 2])
+        };
+        intervals[k] = Some(Interval {
+            lo: lo.main_duration() + offset,
+            hi: hi.main_duration() + offset,
+            hi_profile: attach(hi),
+        });
+    }
+    if rest.len() % 2 == 1 && pairs == 0 {
+        // Two solutions: everything between them is blocked.
+        intervals[0] = Some(Interval {
+            lo: first.main_duration() + offset,
+            hi: rest[0].main_duration() + offset,
+            hi_profile: attach(&rest[0]),
+        });
+    }
+    Ok(Block {
+        min,
+        t_min: min.duration(),
+        intervals,
+        brake,
+        problem,
+        acc_steps,
+        interface,
+    })
+}
+
+/// The smallest admissible duration: at least every DoF's minimum, outside every blocked interval,
+/// at least `min_duration`, and a multiple of the cycle if discrete.
+fn sync_time(blocks: &[Block], min_duration: f64, discrete: Option<f64>) -> f64 {
+    let round = |t: f64| match discrete {
+        Some(dt) => {
+            let n = (t / dt - 1e-9).ceil().max(0.0);
+            n * dt
+        }
+        None => t,
+    };
+    let t_lower = blocks.iter().fold(min_duration, |m, b| m.max(b.t_min));
+    let mut t = round(t_lower);
+    // Each blocked interval can push the time at most once, so this loop ends.
+    for _ in 0..=(blocks.len() * 2 + 1) {
+        let mut pushed = false;
+        for b in blocks {
+            for iv in b.intervals.iter().flatten() {
+                if t > iv.lo && t < iv.hi {
+                    t = round(iv.hi);
+                    pushed = true;
+                }
+            }
+        }
+        if !pushed {
+            break;
+        }
+    }
+    t
+}
+
+/// The profile of one DoF with total duration `t` (brake included).
+fn fit(block: &Block, t: f64, dof: usize) -> Result<Profile, OtgError> {
+    let tol = 1e-12 * t.max(1.0);
+    if (t - block.t_min).abs() <= tol {
+        return Ok(block.min);
+    }
+    for iv in block.intervals.iter().flatten() {
+        if (t - iv.hi).abs() <= tol {
+            return Ok(iv.hi_profile);
+        }
+    }
+    let main = t - block.brake.duration();
+    let found = match (block.interface, block.acc_steps) {
+        (ControlInterface::Position, false) => position3::step2(&block.problem, main),
+        (ControlInterface::Position, true) => position2::step2(&block.problem, main),
+        (ControlInterface::Velocity, _) => velocity::step2(&block.problem, main),
+    };
+    match found {
+        Some(mut pr) => {
+            pr.brake_t = block.brake.t;
+            pr.brake_j = block.brake.j;
+            pr.brake_a = block.brake.acc;
+            pr.brake_start = block.min.brake_start;
+            pr.acc_steps = block.acc_steps;
+            Ok(pr)
+        }
+        None => Err(OtgError::SynchronizationFailed { dof, duration_s: t }),
+    }
+}
+
+/// Phase synchronisation: when every DoF's displacement and boundary states are one common shape
+/// scaled per DoF, all DoFs follow the limiting DoF's phases with scaled jerk.
+fn phase_synchronize(blocks: &[Block], t_sync: f64, trajectory: &mut Trajectory) -> Option<()> {
+    if blocks.iter().any(|b| b.acc_steps || b.brake.duration() > 0.0 || b.interface != ControlInterface::Position) {
+        return None;
+    }
+    let vec_of = |b: &Block| {
+        let pb = &b.problem;
+        [pb.target.p - pb.start.p, pb.start.v, pb.target.v, pb.start.a, pb.target.a]
+    };
+    // The limiting DoF is the one with the largest norm relative to its jerk; take the slowest.
+    let lead = blocks
+        .iter()
+        .enumerate()
+        .max_by(|a, b| a.1.t_min.total_cmp(&b.1.t_min))
+        .map(|(i, _)| i)?;
+    let lead_vec = vec_of(&blocks[lead]);
+    let lead_norm = lead_vec.iter().map(|x| x * x).sum::<f64>().sqrt();
+    if lead_norm == 0.0 {
+        return None;
+    }
+    let lead_profile = fit(&blocks[lead], t_sync, lead).ok()?;
+    trajectory.profiles.clear();
+    for (dof, b) in blocks.iter().enumerate() {
+        if dof == lead {
+            trajectory.profiles.push(lead_profile);
+            continue;
+        }
+        let v = vec_of(b);
+        // Least-squares scale, then require every component to match it.
+        let scale = v.iter().zip(&lead_vec).map(|(x, y)| x * y).sum::<f64>() / (lead_norm * lead_norm);
+        let norm = v.iter().map(|x| x * x).sum::<f64>().sqrt();
+        for (x, y) in v.iter().zip(&lead_vec) {
+            if (x - scale * y).abs() > 1e-12 * norm.max(lead_norm).max(1.0) {
+                return None;
+            }
+        }
+        let mut jerks = lead_profile.j;
+        for jk in &mut jerks {
+            *jk *= scale;
+            if jk.abs() > b.problem.lim.j_max * (1.0 + 1e-12) {
+                return None;
+            }
+        }
+        let mut pr = Profile::default();
+        pr.set_jerk_phases(b.problem.start, lead_profile.t, jerks);
+        pr.shape = Shape::Scaled;
+        if !jerk_profile_within_limits(&pr, &b.problem.lim) {
+            return None;
+        }
+        let tgt = b.problem.target;
+        if !((pr.p[7] - tgt.p).abs() <= 1e-8 && (pr.v[7] - tgt.v).abs() <= 1e-8 && (pr.a[7] - tgt.a).abs() <= 1e-10) {
+            return None;
+        }
+        pr.brake_start = b.problem.start;
+        trajectory.profiles.push(pr);
+    }
+    Some(())
+}

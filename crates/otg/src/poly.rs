@@ -1,0 +1,360 @@
+//! Small dense polynomials and a real-root finder for them.
+//!
+//! Every profile family is reduced to one unknown whose admissible values are the real roots of a
+//! polynomial of degree at most six. The polynomial is built at run time by integrating the motion with
+//! polynomial-valued phase durations, so no family needs hand-expanded coefficients.
+
+use core::ops::{Add, Mul, Neg, Sub};
+
+/// Highest degree a [`Poly`] can hold.
+pub(crate) const MAX_DEGREE: usize = 8;
+
+/// A polynomial `c[0] + c[1] x + ... + c[deg] x^deg` with a fixed-size coefficient array.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Poly {
+    c: [f64; MAX_DEGREE + 1],
+    deg: usize,
+}
+
+impl Poly {
+    pub(crate) const ZERO: Poly = Poly {
+        c: [0.0; MAX_DEGREE + 1],
+        deg: 0,
+    };
+
+    pub(crate) fn constant(value: f64) -> Poly {
+        let mut p = Poly::ZERO;
+        p.c[0] = value;
+        p
+    }
+
+    /// The polynomial `c0 + c1 x`.
+    pub(crate) fn linear(c0: f64, c1: f64) -> Poly {
+        let mut p = Poly::ZERO;
+        p.c[0] = c0;
+        p.c[1] = c1;
+        p.deg = 1;
+        p
+    }
+
+    /// The polynomial `c0 + c1 x + c2 x^2`.
+    pub(crate) fn quadratic(c0: f64, c1: f64, c2: f64) -> Poly {
+        let mut p = Poly::ZERO;
+        p.c[0] = c0;
+        p.c[1] = c1;
+        p.c[2] = c2;
+        p.deg = 2;
+        p
+    }
+
+    pub(crate) fn scale(self, k: f64) -> Poly {
+        let mut p = self;
+        for c in p.c.iter_mut().take(self.deg + 1) {
+            *c *= k;
+        }
+        p
+    }
+
+    pub(crate) fn eval(&self, x: f64) -> f64 {
+        let mut acc = 0.0;
+        for i in (0..=self.deg).rev() {
+            acc = acc * x + self.c[i];
+        }
+        acc
+    }
+
+    /// Value and first derivative at `x` (Horner's scheme for both).
+    fn eval_with_derivative(&self, x: f64) -> (f64, f64) {
+        let mut f = 0.0;
+        let mut df = 0.0;
+        for i in (0..=self.deg).rev() {
+            df = df * x + f;
+            f = f * x + self.c[i];
+        }
+        (f, df)
+    }
+
+    fn derivative(&self) -> Poly {
+        let mut p = Poly::ZERO;
+        if self.deg == 0 {
+            return p;
+        }
+        for i in 1..=self.deg {
+            p.c[i - 1] = self.c[i] * i as f64;
+        }
+        p.deg = self.deg - 1;
+        p
+    }
+
+    /// Drops leading coefficients that are negligible against the largest one.
+    fn trimmed(&self) -> Poly {
+        let mut p = *self;
+        let largest = p.c.iter().take(p.deg + 1).fold(0.0_f64, |m, c| m.max(c.abs()));
+        while p.deg > 0 && p.c[p.deg].abs() <= largest * 1e-14 {
+            p.c[p.deg] = 0.0;
+            p.deg -= 1;
+        }
+        p
+    }
+
+    /// Real roots in `[lo, hi]`, ascending, appended to `out`.
+    pub(crate) fn roots_in(&self, lo: f64, hi: f64, out: &mut Roots) {
+        let p = self.trimmed();
+        if !(lo <= hi) || !lo.is_finite() || !hi.is_finite() {
+            return;
+        }
+        roots_rec(&p, lo, hi, out);
+    }
+
+    /// Cauchy's bound: every real root has an absolute value below it.
+    pub(crate) fn root_bound(&self) -> f64 {
+        let p = self.trimmed();
+        let lead = p.c[p.deg].abs();
+        if p.deg == 0 || lead == 0.0 {
+            return 0.0;
+        }
+        1.0 + p.c.iter().take(p.deg).fold(0.0_f64, |m, c| m.max(c.abs() / lead))
+    }
+}
+
+impl Add for Poly {
+    type Output = Poly;
+    fn add(self, rhs: Poly) -> Poly {
+        let mut p = self;
+        p.deg = self.deg.max(rhs.deg);
+        for i in 0..=rhs.deg {
+            p.c[i] += rhs.c[i];
+        }
+        p
+    }
+}
+
+impl Sub for Poly {
+    type Output = Poly;
+    fn sub(self, rhs: Poly) -> Poly {
+        self + (-rhs)
+    }
+}
+
+impl Neg for Poly {
+    type Output = Poly;
+    fn neg(self) -> Poly {
+        self.scale(-1.0)
+    }
+}
+
+impl Mul for Poly {
+    type Output = Poly;
+    fn mul(self, rhs: Poly) -> Poly {
+        let mut p = Poly::ZERO;
+        // Degrees in this crate stay at six or below; the clamp only guards against misuse.
+        let deg = (self.deg + rhs.deg).min(MAX_DEGREE);
+        for i in 0..=self.deg {
+            if self.c[i] == 0.0 {
+                continue;
+            }
+            for k in 0..=rhs.deg {
+                if i + k <= MAX_DEGREE {
+                    p.c[i + k] += self.c[i] * rhs.c[k];
+                }
+            }
+        }
+        p.deg = deg;
+        p
+    }
+}
+
+impl Mul<f64> for Poly {
+    type Output = Poly;
+    fn mul(self, rhs: f64) -> Poly {
+        self.scale(rhs)
+    }
+}
+
+impl Add<f64> for Poly {
+    type Output = Poly;
+    fn add(self, rhs: f64) -> Poly {
+        let mut p = self;
+        p.c[0] += rhs;
+        p
+    }
+}
+
+/// A fixed-capacity list of roots.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Roots {
+    values: [f64; MAX_DEGREE + 2],
+    len: usize,
+}
+
+impl Roots {
+    pub(crate) fn new() -> Roots {
+        Roots {
+            values: [0.0; MAX_DEGREE + 2],
+            len: 0,
+        }
+    }
+
+    fn push(&mut self, x: f64) {
+        if self.len < self.values.len() {
+            self.values[self.len] = x;
+            self.len += 1;
+        }
+    }
+
+    pub(crate) fn as_slice(&self) -> &[f64] {
+        &self.values[..self.len]
+    }
+
+    pub(crate) fn clear(&mut self) {
+        self.len = 0;
+    }
+}
+
+fn roots_rec(p: &Poly, lo: f64, hi: f64, out: &mut Roots) {
+    match p.deg {
+        0 => {}
+        1 => {
+            if p.c[1] != 0.0 {
+                let x = -p.c[0] / p.c[1];
+                if x >= lo && x <= hi {
+                    out.push(x);
+                }
+            }
+        }
+        2 => quadratic_roots(p.c[2], p.c[1], p.c[0], lo, hi, out),
+        _ => {
+            // Between consecutive critical points the polynomial is monotonic, so each sign change
+            // there holds exactly one root.
+            let mut crit = Roots::new();
+            roots_rec(&p.derivative().trimmed(), lo, hi, &mut crit);
+            let scale = p.c.iter().take(p.deg + 1).fold(0.0_f64, |m, c| m.max(c.abs()));
+            let mut left = lo;
+            let mut f_left = p.eval(lo);
+            if f_left == 0.0 {
+                out.push(lo);
+            }
+            let n = crit.len;
+            for idx in 0..=n {
+                let right = if idx < n { crit.values[idx] } else { hi };
+                let f_right = p.eval(right);
+                if (f_left < 0.0 && f_right > 0.0) || (f_left > 0.0 && f_right < 0.0) {
+                    out.push(refine(p, left, right, f_left));
+                } else if idx < n && f_right != 0.0 {
+                    // A critical point that touches zero is a double root.
+                    let x_mag = right.abs().max(1.0);
+                    let tol = 1e-12 * scale * x_mag.powi(p.deg as i32);
+                    if f_right.abs() <= tol {
+                        out.push(right);
+                    }
+                }
+                if f_right == 0.0 && right > lo {
+                    out.push(right);
+                }
+                left = right;
+                f_left = f_right;
+            }
+        }
+    }
+}
+
+fn quadratic_roots(a: f64, b: f64, c: f64, lo: f64, hi: f64, out: &mut Roots) {
+    if a == 0.0 {
+        if b != 0.0 {
+            let x = -c / b;
+            if x >= lo && x <= hi {
+                out.push(x);
+            }
+        }
+        return;
+    }
+    let disc = b * b - 4.0 * a * c;
+    let scale = (b * b).max((4.0 * a * c).abs());
+    let disc = if disc < 0.0 && disc > -1e-14 * scale {
+        0.0
+    } else {
+        disc
+    };
+    if disc < 0.0 {
+        return;
+    }
+    // The numerically stable pair: never subtract nearly equal numbers.
+    let q = -0.5 * (b + b.signum() * disc.sqrt());
+    let (x1, x2) = if q != 0.0 {
+        (q / a, c / q)
+    } else {
+        (0.0, 0.0)
+    };
+    let (x1, x2) = if x1 <= x2 { (x1, x2) } else { (x2, x1) };
+    if x1 >= lo && x1 <= hi {
+        out.push(x1);
+    }
+    if x2 != x1 && x2 >= lo && x2 <= hi {
+        out.push(x2);
+    }
+}
+
+/// Safeguarded Newton iteration on a bracket with a sign change.
+fn refine(p: &Poly, mut lo: f64, mut hi: f64, f_lo: f64) -> f64 {
+    let lo_negative = f_lo < 0.0;
+    let mut x = 0.5 * (lo + hi);
+    for _ in 0..100 {
+        let (f, df) = p.eval_with_derivative(x);
+        if f == 0.0 {
+            return x;
+        }
+        if (f < 0.0) == lo_negative {
+            lo = x;
+        } else {
+            hi = x;
+        }
+        let newton = x - f / df;
+        let next = if df != 0.0 && newton > lo && newton < hi {
+            newton
+        } else {
+            0.5 * (lo + hi)
+        };
+        if (next - x).abs() <= 1e-15 * x.abs().max(1e-300) || hi - lo <= 1e-15 * hi.abs().max(lo.abs()) {
+            return next;
+        }
+        x = next;
+    }
+    x
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn check(coeffs: &[f64], lo: f64, hi: f64, expected: &[f64]) {
+        let mut p = Poly::ZERO;
+        for (i, c) in coeffs.iter().enumerate() {
+            p.c[i] = *c;
+        }
+        p.deg = coeffs.len() - 1;
+        let mut out = Roots::new();
+        p.roots_in(lo, hi, &mut out);
+        assert_eq!(out.as_slice().len(), expected.len(), "roots {:?}", out.as_slice());
+        for (got, want) in out.as_slice().iter().zip(expected) {
+            assert!((got - want).abs() < 1e-10, "got {got}, want {want}");
+        }
+    }
+
+    #[test]
+    fn finds_roots_of_products_of_linear_factors() {
+        // (x-1)(x-2)(x-3)(x+4) = x^4 - 2x^3 - 13x^2 + 38x - 24
+        check(&[-24.0, 38.0, -13.0, -2.0, 1.0], -10.0, 10.0, &[-4.0, 1.0, 2.0, 3.0]);
+        check(&[-24.0, 38.0, -13.0, -2.0, 1.0], 0.0, 2.5, &[1.0, 2.0]);
+        // (x-0.5)^2 (x+1) = x^3 - 0.75x + 0.25: a double root.
+        check(&[0.25, -0.75, 0.0, 1.0], -2.0, 2.0, &[-1.0, 0.5]);
+        // x^6 - 1 has the real roots -1 and 1.
+        check(&[-1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0], -5.0, 5.0, &[-1.0, 1.0]);
+    }
+
+    #[test]
+    fn polynomial_products_expand() {
+        let p = Poly::linear(-1.0, 1.0) * Poly::linear(1.0, 1.0);
+        assert_eq!(p.eval(3.0), 8.0);
+        assert!(p.root_bound() >= 1.0);
+    }
+}

@@ -1,0 +1,397 @@
+//! Jerk-limited position profiles: the time-optimal profile (step 1) and a profile of a prescribed
+//! duration (step 2).
+//!
+//! Each family fixes which limits are active; the remaining unknowns are eliminated with the
+//! acceleration, velocity and (in step 2) duration constraints until one unknown `x` is left. The phase
+//! durations are then rational functions `n_i(x) / d(x)`, and the final-position constraint becomes a
+//! polynomial in `x` whose real roots are the candidates. Every candidate is checked by integrating it.
+
+use crate::candidates::Candidates;
+use crate::poly::{Poly, Roots};
+use crate::profile::{Limits, Profile, Shape, State, check_jerk_profile};
+
+/// The problem of one DoF after the brake pre-trajectory.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Problem {
+    pub start: State,
+    pub target: State,
+    pub lim: Limits,
+}
+
+/// Direction-dependent quantities: `j` is the signed jerk of the first phase.
+#[derive(Debug, Clone, Copy)]
+struct Dir {
+    j: f64,
+    a_up: f64,
+    a_down: f64,
+    v_top: f64,
+}
+
+fn directions(lim: &Limits) -> [Dir; 2] {
+    [
+        Dir {
+            j: lim.j_max,
+            a_up: lim.a_max,
+            a_down: lim.a_min,
+            v_top: lim.v_max,
+        },
+        Dir {
+            j: -lim.j_max,
+            a_up: lim.a_min,
+            a_down: lim.a_max,
+            v_top: lim.v_min,
+        },
+    ]
+}
+
+/// Homogenised final position `p(x) d(x)^3` for durations `n_i(x) / d(x)`.
+fn final_position_poly(s: State, jerks: &[f64; 7], d: Poly, n: &[Poly; 7]) -> Poly {
+    let d2 = d * d;
+    let mut a = d * s.a;
+    let mut v = d2 * s.v;
+    let mut p = d2 * d * s.p;
+    for i in 0..7 {
+        let ni = n[i];
+        if ni == Poly::ZERO {
+            continue;
+        }
+        let n2 = ni * ni;
+        p = p + v * ni + a * n2 * 0.5 + n2 * ni * (jerks[i] / 6.0);
+        v = v + a * ni + n2 * (jerks[i] / 2.0);
+        a = a + ni * jerks[i];
+    }
+    p
+}
+
+/// Solves one family: roots of the position residual in `[lo, hi]`, each checked as a profile.
+/// Returns whether a valid profile was added.
+fn solve_family(
+    pb: &Problem,
+    jerks: [f64; 7],
+    d: Poly,
+    n: [Poly; 7],
+    lo: f64,
+    hi: f64,
+    shape: Shape,
+    out: &mut Candidates,
+) -> bool {
+    let residual = final_position_poly(pb.start, &jerks, d, &n) - d * d * d * pb.target.p;
+    let (lo, hi) = if lo <= hi { (lo, hi) } else { (hi, lo) };
+    let bound = residual.root_bound();
+    let lo = lo.max(-bound);
+    let hi = hi.min(bound);
+    let mut roots = Roots::new();
+    residual.roots_in(lo, hi, &mut roots);
+    let mut found = false;
+    for &x in roots.as_slice() {
+        let dv = d.eval(x);
+        if !(dv.abs() > 1e-300) {
+            continue;
+        }
+        let mut t = [0.0; 7];
+        for i in 0..7 {
+            t[i] = n[i].eval(x) / dv;
+        }
+        if let Some(pr) = check_jerk_profile(pb.start, pb.target, &pb.lim, t, jerks, shape, true) {
+            out.push(pr);
+            found = true;
+        }
+    }
+    found
+}
+
+const UDDU: fn(f64) -> [f64; 7] = |j| [j, 0.0, -j, 0.0, -j, 0.0, j];
+const UDUD: fn(f64) -> [f64; 7] = |j| [j, 0.0, -j, 0.0, j, 0.0, -j];
+
+fn c(x: f64) -> Poly {
+    Poly::constant(x)
+}
+
+/// Step 1: every valid time-optimal candidate (both directions, all UDDU families).
+pub(crate) fn step1(pb: &Problem, out: &mut Candidates) {
+    let (s, f) = (pb.start, pb.target);
+    let dv = f.v - s.v;
+    for dir in directions(&pb.lim) {
+        let j = dir.j;
+        let jerks = UDDU(j);
+
+        // Cruise at the velocity limit: both velocity transitions in closed form.
+        if let Some((t0, t1, t2)) = ramp_to_velocity(s.a, s.v, dir.v_top, j, dir.a_up)
+            && let Some((t4, t5, t6)) = ramp_from_velocity(f.a, f.v, dir.v_top, j, dir.a_down)
+        {
+            let mut t = [t0, t1, t2, 0.0, t4, t5, t6];
+            let mut pr = Profile::default();
+            pr.set_jerk_phases(s, t, jerks);
+            if dir.v_top != 0.0 {
+                t[3] = (f.p - pr.p[7]) / dir.v_top;
+                if let Some(pr) = check_jerk_profile(s, f, &pb.lim, t, jerks, Shape::Uddu, true) {
+                    out.push(pr);
+                }
+            }
+        }
+
+        // Without cruise, ramps 2 and 4 merge into one; phases 3 and 4 stay empty.
+        let ramps_dv = |a1: f64, a5: f64| (2.0 * a1 * a1 - s.a * s.a - 2.0 * a5 * a5 + f.a * f.a) / (2.0 * j);
+        let acc_lo = pb.lim.a_min * 1.0000001 - 1e-9;
+        let acc_hi = pb.lim.a_max * 1.0000001 + 1e-9;
+        let (au, ad) = (dir.a_up, dir.a_down);
+
+        // Both acceleration limits reached: x = h1.
+        {
+            let cst = dv - ramps_dv(au, ad);
+            let h5 = Poly::linear(cst / ad, -au / ad);
+            let n = [c((au - s.a) / j), Poly::linear(0.0, 1.0), c((au - ad) / j), Poly::ZERO, Poly::ZERO, h5, c((f.a - ad) / j)];
+            solve_family(pb, jerks, c(1.0), n, 0.0, f64::INFINITY, Shape::Uddu, out);
+        }
+        // First acceleration limit reached: x = a5.
+        {
+            let k0 = (dv - (2.0 * au * au - s.a * s.a + f.a * f.a) / (2.0 * j)) / au;
+            let h1 = Poly::quadratic(k0, 0.0, 1.0 / (j * au));
+            let n = [c((au - s.a) / j), h1, Poly::linear(au / j, -1.0 / j), Poly::ZERO, Poly::ZERO, Poly::ZERO, Poly::linear(f.a / j, -1.0 / j)];
+            solve_family(pb, jerks, c(1.0), n, acc_lo, acc_hi, Shape::Uddu, out);
+        }
+        // Second acceleration limit reached: x = a1.
+        {
+            let k0 = (dv - (-s.a * s.a - 2.0 * ad * ad + f.a * f.a) / (2.0 * j)) / ad;
+            let h5 = Poly::quadratic(k0, 0.0, -1.0 / (j * ad));
+            let n = [Poly::linear(-s.a / j, 1.0 / j), Poly::ZERO, Poly::linear(-ad / j, 1.0 / j), Poly::ZERO, Poly::ZERO, h5, c((f.a - ad) / j)];
+            solve_family(pb, jerks, c(1.0), n, acc_lo, acc_hi, Shape::Uddu, out);
+        }
+        // No limit reached: x = a1 - a5, with a1 + a5 = K / x.
+        {
+            let k = j * dv + (s.a * s.a - f.a * f.a) / 2.0;
+            let n = [
+                Poly::quadratic(k / (2.0 * j), -s.a / j, 1.0 / (2.0 * j)),
+                Poly::ZERO,
+                Poly::quadratic(0.0, 0.0, 1.0 / j),
+                Poly::ZERO,
+                Poly::ZERO,
+                Poly::ZERO,
+                Poly::quadratic(-k / (2.0 * j), f.a / j, 1.0 / (2.0 * j)),
+            ];
+            let span = au - ad;
+            let (lo, hi) = if span > 0.0 { (0.0, span * 1.0000001) } else { (span * 1.0000001, 0.0) };
+            solve_family(pb, jerks, Poly::linear(0.0, 1.0), n, lo, hi, Shape::Uddu, out);
+        }
+    }
+}
+
+/// Velocity transition from `(v0, a0)` to `(v_target, 0)` with jerk `j` then `-j`, holding `a_lim`
+/// if it is reached. Returns the three durations.
+fn ramp_to_velocity(a0: f64, v0: f64, v_target: f64, j: f64, a_lim: f64) -> Option<(f64, f64, f64)> {
+    let sq = j * (v_target - v0) + a0 * a0 / 2.0;
+    if sq < 0.0 {
+        return None;
+    }
+    let mut a1 = j.signum() * sq.sqrt();
+    let mut h1 = 0.0;
+    if a1.abs() > a_lim.abs() {
+        a1 = a_lim;
+        h1 = (v_target - v0 - (2.0 * a_lim * a_lim - a0 * a0) / (2.0 * j)) / a_lim;
+    }
+    Some(((a1 - a0) / j, h1, a1 / j))
+}
+
+/// Velocity transition from `(v_from, 0)` to `(vf, af)` with jerk `-j` then `j`, holding `a_lim` if
+/// it is reached. Returns the three durations.
+fn ramp_from_velocity(af: f64, vf: f64, v_from: f64, j: f64, a_lim: f64) -> Option<(f64, f64, f64)> {
+    let sq = af * af / 2.0 - j * (vf - v_from);
+    if sq < 0.0 {
+        return None;
+    }
+    let mut a5 = -j.signum() * sq.sqrt();
+    let mut h5 = 0.0;
+    if a5.abs() > a_lim.abs() {
+        a5 = a_lim;
+        h5 = (vf - v_from - (af * af - 2.0 * a_lim * a_lim) / (2.0 * j)) / a_lim;
+    }
+    Some((-a5 / j, h5, (af - a5) / j))
+}
+
+/// Step 2: a valid profile whose phases add up to `duration`, if one is found.
+pub(crate) fn step2(pb: &Problem, duration: f64) -> Option<Profile> {
+    // Standing (or coasting) still for the whole duration needs no family.
+    let coast = [0.0, 0.0, 0.0, duration, 0.0, 0.0, 0.0];
+    if let Some(pr) = check_jerk_profile(pb.start, pb.target, &pb.lim, coast, UDDU(pb.lim.j_max), Shape::Uddu, true) {
+        return Some(pr);
+    }
+    let mut out = Candidates::new();
+    for dir in directions(&pb.lim) {
+        if step2_cruise(pb, dir, duration, false, &mut out) {
+            return pick(&out, duration);
+        }
+    }
+    for dir in directions(&pb.lim) {
+        if step2_cruise(pb, dir, duration, true, &mut out) {
+            return pick(&out, duration);
+        }
+    }
+    for dir in directions(&pb.lim) {
+        if step2_udud_no_cruise(pb, dir, duration, &mut out) {
+            return pick(&out, duration);
+        }
+    }
+    None
+}
+
+fn pick(out: &Candidates, duration: f64) -> Option<Profile> {
+    out.as_slice()
+        .iter()
+        .find(|p| (p.main_duration() - duration).abs() <= 1e-8 * duration.max(1.0))
+        .copied()
+}
+
+/// Step-2 families with a cruise phase at zero acceleration (phase 3 absorbs the remaining time).
+fn step2_cruise(pb: &Problem, dir: Dir, duration: f64, udud: bool, out: &mut Candidates) -> bool {
+    let (s, f) = (pb.start, pb.target);
+    let dv = f.v - s.v;
+    let j = dir.j;
+    let jerks = if udud { UDUD(j) } else { UDDU(j) };
+    let (j4, j6) = (jerks[4], jerks[6]);
+    let au = dir.a_up;
+    let a5_lim = if udud { dir.a_up } else { dir.a_down };
+    let shape = if udud { Shape::Udud } else { Shape::Uddu };
+    let ramps_dv = |a1: f64, a5: f64| {
+        (2.0 * a1 * a1 - s.a * s.a) / (2.0 * j) + a5 * a5 / (2.0 * j4) + (f.a * f.a - a5 * a5) / (2.0 * j6)
+    };
+    let acc_lo = pb.lim.a_min * 1.0000001 - 1e-9;
+    let acc_hi = pb.lim.a_max * 1.0000001 + 1e-9;
+    // Fills phase 3 with the time the other phases leave.
+    let with_cruise = |d: Poly, mut n: [Poly; 7]| {
+        let mut rest = d * duration;
+        for (i, ni) in n.iter().enumerate() {
+            if i != 3 {
+                rest = rest - *ni;
+            }
+        }
+        n[3] = rest;
+        n
+    };
+    let x = Poly::linear(0.0, 1.0);
+    let one = c(1.0);
+
+    // Both acceleration limits: x = h1.
+    {
+        let cst = dv - ramps_dv(au, a5_lim);
+        let h5 = Poly::linear(cst / a5_lim, -au / a5_lim);
+        let n = with_cruise(one, [c((au - s.a) / j), x, c(au / j), Poly::ZERO, c(a5_lim / j4), h5, c((f.a - a5_lim) / j6)]);
+        if solve_family(pb, jerks, one, n, 0.0, duration, shape, out) {
+            return true;
+        }
+    }
+    // First limit: x = a5.
+    {
+        let c0 = (2.0 * au * au - s.a * s.a) / (2.0 * j) + f.a * f.a / (2.0 * j6);
+        let c2 = 1.0 / (2.0 * j4) - 1.0 / (2.0 * j6);
+        let h1 = Poly::quadratic((dv - c0) / au, 0.0, -c2 / au);
+        let n = with_cruise(one, [c((au - s.a) / j), h1, c(au / j), Poly::ZERO, Poly::linear(0.0, 1.0 / j4), Poly::ZERO, Poly::linear(f.a / j6, -1.0 / j6)]);
+        if solve_family(pb, jerks, one, n, acc_lo, acc_hi, shape, out) {
+            return true;
+        }
+    }
+    // Second limit: x = a1.
+    {
+        let c0 = -s.a * s.a / (2.0 * j) + a5_lim * a5_lim / (2.0 * j4) + (f.a * f.a - a5_lim * a5_lim) / (2.0 * j6);
+        let h5 = Poly::quadratic((dv - c0) / a5_lim, 0.0, -1.0 / (j * a5_lim));
+        let n = with_cruise(one, [Poly::linear(-s.a / j, 1.0 / j), Poly::ZERO, Poly::linear(0.0, 1.0 / j), Poly::ZERO, c(a5_lim / j4), h5, c((f.a - a5_lim) / j6)]);
+        if solve_family(pb, jerks, one, n, acc_lo, acc_hi, shape, out) {
+            return true;
+        }
+    }
+    // No acceleration limit.
+    if !udud {
+        // a1^2 - a5^2 = K; x = a1 - a5, d = x.
+        let k = j * dv + (s.a * s.a - f.a * f.a) / 2.0;
+        let a1 = Poly::quadratic(k / 2.0, 0.0, 0.5);
+        let a5 = Poly::quadratic(k / 2.0, 0.0, -0.5);
+        let n = with_cruise(x, [(a1 - x * s.a) * (1.0 / j), Poly::ZERO, a1 * (1.0 / j), Poly::ZERO, a5 * (1.0 / j4), Poly::ZERO, (x * f.a - a5) * (1.0 / j6)]);
+        let span = (dir.a_up - dir.a_down) * 1.0000001;
+        let (lo, hi) = if span > 0.0 { (0.0, span) } else { (span, 0.0) };
+        solve_family(pb, jerks, x, n, lo, hi, shape, out)
+    } else {
+        // a1^2 + a5^2 = R^2 on a rational circle chart; d = 1 + x^2.
+        let r2 = j * dv + (s.a * s.a + f.a * f.a) / 2.0;
+        if r2 < 0.0 {
+            return false;
+        }
+        let r = r2.sqrt();
+        let d = Poly::quadratic(1.0, 0.0, 1.0);
+        let mut found = false;
+        for sigma in [1.0, -1.0] {
+            let a1 = Poly::quadratic(sigma * r, 0.0, -sigma * r);
+            let a5 = Poly::linear(0.0, 2.0 * r);
+            let n = with_cruise(d, [(a1 - d * s.a) * (1.0 / j), Poly::ZERO, a1 * (1.0 / j), Poly::ZERO, a5 * (1.0 / j4), Poly::ZERO, (d * f.a - a5) * (1.0 / j6)]);
+            found |= solve_family(pb, jerks, d, n, -1.0, 1.0, shape, out);
+            if found {
+                break;
+            }
+        }
+        found
+    }
+}
+
+/// Step-2 families of shape UDUD without cruise: the middle acceleration `a3` is free.
+fn step2_udud_no_cruise(pb: &Problem, dir: Dir, duration: f64, out: &mut Candidates) -> bool {
+    let (s, f) = (pb.start, pb.target);
+    let dv = f.v - s.v;
+    let j = dir.j;
+    let jerks = UDUD(j);
+    let au = dir.a_up;
+    let t = duration;
+    let acc_lo = pb.lim.a_min * 1.0000001 - 1e-9;
+    let acc_hi = pb.lim.a_max * 1.0000001 + 1e-9;
+    let one = c(1.0);
+    let y = Poly::linear(0.0, 1.0);
+
+    // Both humps at the limit: S = h1 + h5 from a quadratic, then x = h1.
+    {
+        let alpha = (4.0 * au - s.a - f.a - j * t) / 2.0;
+        let cst = (4.0 * au * au - s.a * s.a - f.a * f.a) / (2.0 * j) - dv;
+        let quad = Poly::quadratic(cst - alpha * alpha / j, au - alpha, -j / 4.0);
+        let mut sums = Roots::new();
+        quad.roots_in(0.0, t, &mut sums);
+        for &sum in sums.as_slice() {
+            let a3 = alpha + j * sum / 2.0;
+            let n = [c((au - s.a) / j), y, c((au - a3) / j), Poly::ZERO, c((au - a3) / j), Poly::linear(sum, -1.0), c((au - f.a) / j)];
+            if solve_family(pb, jerks, one, n, 0.0, sum, Shape::Udud, out) {
+                return true;
+            }
+        }
+    }
+    // One hump at the limit, the other free; y is the hold of the limited hump.
+    for first_limited in [true, false] {
+        let beta = Poly::linear((2.0 * au - s.a - f.a - j * t) / 2.0, j / 2.0);
+        let q = (Poly::linear(2.0 * au * au - s.a * s.a - f.a * f.a - 2.0 * j * dv, 2.0 * j * au)) - beta * beta * 2.0;
+        let d = beta * 4.0;
+        // The free hump's acceleration is q / d; a3 = free + beta.
+        let free = q;
+        let a3 = q + beta * d;
+        let n = if first_limited {
+            [d * ((au - s.a) / j), y * d, (d * au - a3) * (1.0 / j), Poly::ZERO, (free - a3) * (1.0 / j), Poly::ZERO, (free - d * f.a) * (1.0 / j)]
+        } else {
+            [(free - d * s.a) * (1.0 / j), Poly::ZERO, (free - a3) * (1.0 / j), Poly::ZERO, (d * au - a3) * (1.0 / j), y * d, d * ((au - f.a) / j)]
+        };
+        if solve_family(pb, jerks, d, n, 0.0, t, Shape::Udud, out) {
+            return true;
+        }
+    }
+    // No hump at the limit: (a1 + beta)(a5 + beta) = F, y = a1 + beta, d = y.
+    {
+        let beta = (-s.a - f.a - j * t) / 2.0;
+        let e = -(2.0 * beta * beta + s.a * s.a + f.a * f.a + 2.0 * j * dv) / 4.0;
+        let ff = e + beta * beta;
+        let a1 = Poly::quadratic(0.0, -beta, 1.0);
+        let a5 = Poly::linear(ff, -beta);
+        let a3 = Poly::quadratic(ff, -beta, 1.0);
+        let n = [(a1 - y * s.a) * (1.0 / j), Poly::ZERO, (a1 - a3) * (1.0 / j), Poly::ZERO, (a5 - a3) * (1.0 / j), Poly::ZERO, (a5 - y * f.a) * (1.0 / j)];
+        let lo = acc_lo + beta;
+        let hi = acc_hi + beta;
+        if lo < 0.0 && solve_family(pb, jerks, y, n, lo, hi.min(-1e-300), Shape::Udud, out) {
+            return true;
+        }
+        if hi > 0.0 && solve_family(pb, jerks, y, n, lo.max(1e-300), hi, Shape::Udud, out) {
+            return true;
+        }
+    }
+    false
+}
