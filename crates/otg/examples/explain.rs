@@ -7,7 +7,10 @@ use otg::{ControlInterface, Input, Otg, Synchronization, Trajectory};
 
 fn vec_of(v: &serde_json::Value, key: &str, dofs: usize, default: f64) -> Vec<f64> {
     match v.get(key).and_then(|x| x.as_array()) {
-        Some(a) => a.iter().map(|x| x.as_f64().unwrap_or(f64::INFINITY)).collect(),
+        Some(a) => a
+            .iter()
+            .map(|x| x.as_f64().unwrap_or(f64::INFINITY))
+            .collect(),
         None => vec![default; dofs],
     }
 }
@@ -44,14 +47,29 @@ fn main() {
             input.control_interface = ControlInterface::Velocity;
         }
         println!("input: {input:?}");
-        println!("reference: duration {:?}, min {:?}", v.get("duration"), v.get("independent_min_durations"));
+        println!(
+            "reference: duration {:?}, min {:?}",
+            v.get("duration"),
+            v.get("independent_min_durations")
+        );
         let mut otg = Otg::new(dofs, 0.001);
         let mut traj = Trajectory::new();
         match otg.calculate(&input, &mut traj) {
             Ok(()) => {
-                println!("duration {}, min {:?}", traj.duration(), traj.independent_min_durations());
+                println!(
+                    "duration {}, min {:?}",
+                    traj.duration(),
+                    traj.independent_min_durations()
+                );
                 for (i, p) in traj.profiles().iter().enumerate() {
-                    println!("dof {i}: {:?} t {:?} j {:?} end {:?}", p.shape(), p.phase_durations(), p.phase_jerks(), p.final_sample());
+                    println!(
+                        "dof {i}: brake {:?} {:?} t {:?} j {:?} end {:?}",
+                        p.brake_phase_durations(),
+                        p.shape(),
+                        p.phase_durations(),
+                        p.phase_jerks(),
+                        p.final_sample()
+                    );
                 }
             }
             Err(e) => println!("error: {e}"),

@@ -22,7 +22,11 @@ impl Brake {
         for i in 0..2 {
             let a = if acc_steps { self.acc[i] } else { s.a };
             let (p, v, a) = integrate(self.t[i], s.p, s.v, a, self.j[i]);
-            s = State { p, v, a: if acc_steps { 0.0 } else { a } };
+            s = State {
+                p,
+                v,
+                a: if acc_steps { 0.0 } else { a },
+            };
         }
         s
     }
@@ -53,9 +57,13 @@ pub(crate) fn position_third_order(s: State, l: &Limits) -> Brake {
     let j = l.j_max;
     let (v0, a0) = (s.v, s.a);
     let needs_upper = a0 > l.a_max
-        || (a0 >= l.a_min && ((v0 > l.v_max && v0 - a0 * a0 / (2.0 * j) > l.v_min) || (a0 > 0.0 && v0 + a0 * a0 / (2.0 * j) > l.v_max)));
+        || (a0 >= l.a_min
+            && ((v0 > l.v_max && v0 - a0 * a0 / (2.0 * j) > l.v_min)
+                || (a0 > 0.0 && v0 + a0 * a0 / (2.0 * j) > l.v_max)));
     let needs_lower = a0 < l.a_min
-        || (a0 <= l.a_max && ((v0 < l.v_min && v0 + a0 * a0 / (2.0 * j) < l.v_max) || (a0 < 0.0 && v0 - a0 * a0 / (2.0 * j) < l.v_min)));
+        || (a0 <= l.a_max
+            && ((v0 < l.v_min && v0 + a0 * a0 / (2.0 * j) < l.v_max)
+                || (a0 < 0.0 && v0 - a0 * a0 / (2.0 * j) < l.v_min)));
     if needs_upper {
         return upper.brake(v0, a0);
     }
@@ -82,13 +90,21 @@ struct Side {
 /// Time until `v0 + a0 t - j t^2 / 2` falls to `v_target` (after the peak), or infinity.
 fn time_to_velocity(v0: f64, a0: f64, j: f64, v_target: f64) -> f64 {
     let disc = a0 * a0 + 2.0 * j * (v0 - v_target);
-    if disc < 0.0 { f64::INFINITY } else { (a0 + disc.sqrt()) / j }
+    if disc < 0.0 {
+        f64::INFINITY
+    } else {
+        (a0 + disc.sqrt()) / j
+    }
 }
 
 /// Time until the velocity projected to zero acceleration, `v - a^2 / (2 j)`, falls to `v_target`.
 fn time_to_projected_velocity(v0: f64, a0: f64, j: f64, v_target: f64) -> f64 {
     let disc = a0 * a0 / 2.0 + j * (v0 - v_target);
-    if disc < 0.0 { f64::INFINITY } else { (a0 + disc.sqrt()) / j }
+    if disc < 0.0 {
+        f64::INFINITY
+    } else {
+        (a0 + disc.sqrt()) / j
+    }
 }
 
 impl Side {
@@ -121,7 +137,8 @@ impl Side {
     fn velocity_brake(&self, v0: f64, a0: f64) -> Brake {
         let j = self.j;
         let t_to_a_lo = (a0 - self.a_lo) / j;
-        let t_stop = time_to_velocity(v0, a0, j, self.v_hi).min(time_to_projected_velocity(v0, a0, j, self.v_lo));
+        let t_stop = time_to_velocity(v0, a0, j, self.v_hi)
+            .min(time_to_projected_velocity(v0, a0, j, self.v_lo));
         if t_to_a_lo < t_stop {
             let (_, v1, _) = integrate(t_to_a_lo, 0.0, v0, a0, -j);
             let to_high = (v1 - self.v_hi) / -self.a_lo;

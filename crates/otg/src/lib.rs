@@ -44,6 +44,11 @@
 //! # Ok::<(), otg::OtgError>(())
 //! ```
 
+// Negated comparisons such as `!(x >= 0.0)` are deliberate: they also reject NaN.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+// Phase arrays are indexed in parallel (durations, jerks, states); index loops say that best.
+#![allow(clippy::needless_range_loop)]
+
 mod brake;
 mod candidates;
 mod error;
@@ -132,7 +137,11 @@ fn single_input(start: DofState, target: DofState, limits: DofLimits) -> Input {
 }
 
 /// The time-optimal profile of one DoF from `start` to `target`.
-pub fn time_optimal(start: DofState, target: DofState, limits: DofLimits) -> Result<Profile, OtgError> {
+pub fn time_optimal(
+    start: DofState,
+    target: DofState,
+    limits: DofLimits,
+) -> Result<Profile, OtgError> {
     let input = single_input(start, target, limits);
     let mut traj = Trajectory::new();
     Otg::new(1, 0.0).calculate(&input, &mut traj)?;
@@ -141,7 +150,12 @@ pub fn time_optimal(start: DofState, target: DofState, limits: DofLimits) -> Res
 
 /// A profile of one DoF from `start` to `target` taking `duration_s` seconds (at least the minimum
 /// duration; the next feasible duration if `duration_s` lies in a blocked interval).
-pub fn with_duration(start: DofState, target: DofState, limits: DofLimits, duration_s: f64) -> Result<Profile, OtgError> {
+pub fn with_duration(
+    start: DofState,
+    target: DofState,
+    limits: DofLimits,
+    duration_s: f64,
+) -> Result<Profile, OtgError> {
     let mut input = single_input(start, target, limits);
     input.minimum_duration = Some(duration_s);
     let mut traj = Trajectory::new();

@@ -6,7 +6,9 @@ use crate::candidates::Candidates;
 use crate::error::OtgError;
 use crate::input::{ControlInterface, DurationDiscretization, Input, Synchronization};
 use crate::position3::Problem;
-use crate::profile::{Limits, Profile, Shape, State, check_jerk_profile, jerk_profile_within_limits};
+use crate::profile::{
+    Limits, Profile, Shape, State, check_jerk_profile, jerk_profile_within_limits,
+};
 use crate::trajectory::Trajectory;
 use crate::{position2, position3, velocity};
 
@@ -28,12 +30,6 @@ pub(crate) struct Block {
     problem: Problem,
     acc_steps: bool,
     interface: ControlInterface,
-}
-
-impl Block {
-    fn is_blocked(&self, t: f64) -> bool {
-        self.intervals.iter().flatten().any(|iv| t > iv.lo && t < iv.hi)
-    }
 }
 
 /// A reusable trajectory calculator for a fixed number of DoFs.
@@ -79,7 +75,9 @@ impl Output {
     pub fn pass_to_input(&self, input: &mut Input) {
         input.current_position.clone_from(&self.new_position);
         input.current_velocity.clone_from(&self.new_velocity);
-        input.current_acceleration.clone_from(&self.new_acceleration);
+        input
+            .current_acceleration
+            .clone_from(&self.new_acceleration);
     }
 }
 
@@ -104,7 +102,11 @@ impl Otg {
     }
 
     /// Calculates the trajectory for `input` into `trajectory`, reusing its buffers.
-    pub fn calculate(&mut self, input: &Input, trajectory: &mut Trajectory) -> Result<(), OtgError> {
+    pub fn calculate(
+        &mut self,
+        input: &Input,
+        trajectory: &mut Trajectory,
+    ) -> Result<(), OtgError> {
         validate(input, self.dofs)?;
         if input.duration_discretization == DurationDiscretization::Discrete
             && !(self.delta_time_s.is_finite() && self.delta_time_s > 0.0)
@@ -124,7 +126,8 @@ impl Otg {
         }
         trajectory.profiles.clear();
         let min_duration = input.minimum_duration.unwrap_or(0.0);
-        let discrete = (input.duration_discretization == DurationDiscretization::Discrete).then_some(self.delta_time_s);
+        let discrete = (input.duration_discretization == DurationDiscretization::Discrete)
+            .then_some(self.delta_time_s);
 
         if input.synchronization == Synchronization::None {
             let mut duration: f64 = 0.0;
@@ -245,7 +248,10 @@ fn validate(input: &Input, dofs: usize) -> Result<(), OtgError> {
             }
         }
     }
-    for (field, v) in [("min_velocity", &input.min_velocity), ("min_acceleration", &input.min_acceleration)] {
+    for (field, v) in [
+        ("min_velocity", &input.min_velocity),
+        ("min_acceleration", &input.min_acceleration),
+    ] {
         if let Some(v) = v {
             if v.len() != dofs {
                 return Err(OtgError::DofMismatch {
@@ -280,7 +286,11 @@ fn validate(input: &Input, dofs: usize) -> Result<(), OtgError> {
     }
     for dof in 0..dofs {
         let l = limits_of(input, dof);
-        for (field, value) in [("max_velocity", l.v_max), ("max_acceleration", l.a_max), ("max_jerk", l.j_max)] {
+        for (field, value) in [
+            ("max_velocity", l.v_max),
+            ("max_acceleration", l.a_max),
+            ("max_jerk", l.j_max),
+        ] {
             if !(value > 0.0) {
                 return Err(OtgError::InvalidLimit {
                     field,
@@ -292,15 +302,13 @@ fn validate(input: &Input, dofs: usize) -> Result<(), OtgError> {
         }
         let vf = input.target_velocity[dof];
         let af = input.target_acceleration[dof];
-        if input.control_interface == ControlInterface::Position {
-            if vf > l.v_max || vf < l.v_min {
-                return Err(OtgError::TargetOutsideLimits {
-                    field: "target_velocity",
-                    dof,
-                    value: vf,
-                    limit: if vf > l.v_max { l.v_max } else { l.v_min },
-                });
-            }
+        if input.control_interface == ControlInterface::Position && (vf > l.v_max || vf < l.v_min) {
+            return Err(OtgError::TargetOutsideLimits {
+                field: "target_velocity",
+                dof,
+                value: vf,
+                limit: if vf > l.v_max { l.v_max } else { l.v_min },
+            });
         }
         if af > l.a_max || af < l.a_min {
             return Err(OtgError::TargetOutsideLimits {
@@ -312,7 +320,8 @@ fn validate(input: &Input, dofs: usize) -> Result<(), OtgError> {
         }
         // A non-zero target acceleration must have been built up from zero at full jerk at best, so
         // the velocity just before the target passed through this value; it must be within limits.
-        if l.j_max.is_finite() && input.control_interface == ControlInterface::Position && af != 0.0 {
+        if l.j_max.is_finite() && input.control_interface == ControlInterface::Position && af != 0.0
+        {
             let v_after = vf - af * af.abs() / (2.0 * l.j_max);
             if v_after > l.v_max || v_after < l.v_min {
                 return Err(OtgError::TargetOutsideLimits {
@@ -343,7 +352,11 @@ fn solve_dof(input: &Input, dof: usize, cand: &mut Candidates) -> Result<Block, 
     let start = State {
         p: input.current_position[dof],
         v: input.current_velocity[dof],
-        a: if acc_steps { 0.0 } else { input.current_acceleration[dof] },
+        a: if acc_steps {
+            0.0
+        } else {
+            input.current_acceleration[dof]
+        },
     };
     let target = State {
         p: input.target_position[dof],
@@ -370,7 +383,15 @@ fn solve_dof(input: &Input, dof: usize, cand: &mut Candidates) -> Result<Block, 
     }
     if cand.len() == 0 {
         // A target equal to the start needs no motion at all.
-        if let Some(pr) = check_jerk_profile(after, target, &lim, [0.0; 7], [0.0; 7], Shape::Uddu, interface == ControlInterface::Position) {
+        if let Some(pr) = check_jerk_profile(
+            after,
+            target,
+            &lim,
+            [0.0; 7],
+            [0.0; 7],
+            Shape::Uddu,
+            interface == ControlInterface::Position,
+        ) {
             cand.push(pr);
         }
     }
@@ -395,7 +416,7 @@ fn solve_dof(input: &Input, dof: usize, cand: &mut Candidates) -> Result<Block, 
     let rest = &list[1..];
     let pairs = rest.len() / 2;
     for k in 0..pairs.min(2) {
-        let (lo, hi) = if rest.len() % 2 == 0 {
+        let (lo, hi) = if rest.len().is_multiple_of(2) {
             (&rest[2 * k], &rest[2 * k + 1])
         } else {
             (&rest[2 * k + 1], &rest[2 * k + 2])
@@ -488,12 +509,20 @@ fn fit(block: &Block, t: f64, dof: usize) -> Result<Profile, OtgError> {
 /// Phase synchronisation: when every DoF's displacement and boundary states are one common shape
 /// scaled per DoF, all DoFs follow the limiting DoF's phases with scaled jerk.
 fn phase_synchronize(blocks: &[Block], t_sync: f64, trajectory: &mut Trajectory) -> Option<()> {
-    if blocks.iter().any(|b| b.acc_steps || b.brake.duration() > 0.0 || b.interface != ControlInterface::Position) {
+    if blocks.iter().any(|b| {
+        b.acc_steps || b.brake.duration() > 0.0 || b.interface != ControlInterface::Position
+    }) {
         return None;
     }
     let vec_of = |b: &Block| {
         let pb = &b.problem;
-        [pb.target.p - pb.start.p, pb.start.v, pb.target.v, pb.start.a, pb.target.a]
+        [
+            pb.target.p - pb.start.p,
+            pb.start.v,
+            pb.target.v,
+            pb.start.a,
+            pb.target.a,
+        ]
     };
     // The limiting DoF is the one with the largest norm relative to its jerk; take the slowest.
     let lead = blocks
@@ -515,7 +544,8 @@ fn phase_synchronize(blocks: &[Block], t_sync: f64, trajectory: &mut Trajectory)
         }
         let v = vec_of(b);
         // Least-squares scale, then require every component to match it.
-        let scale = v.iter().zip(&lead_vec).map(|(x, y)| x * y).sum::<f64>() / (lead_norm * lead_norm);
+        let scale =
+            v.iter().zip(&lead_vec).map(|(x, y)| x * y).sum::<f64>() / (lead_norm * lead_norm);
         let norm = v.iter().map(|x| x * x).sum::<f64>().sqrt();
         for (x, y) in v.iter().zip(&lead_vec) {
             if (x - scale * y).abs() > 1e-12 * norm.max(lead_norm).max(1.0) {
@@ -536,7 +566,10 @@ fn phase_synchronize(blocks: &[Block], t_sync: f64, trajectory: &mut Trajectory)
             return None;
         }
         let tgt = b.problem.target;
-        if !((pr.p[7] - tgt.p).abs() <= 1e-8 && (pr.v[7] - tgt.v).abs() <= 1e-8 && (pr.a[7] - tgt.a).abs() <= 1e-10) {
+        if !((pr.p[7] - tgt.p).abs() <= 1e-8
+            && (pr.v[7] - tgt.v).abs() <= 1e-8
+            && (pr.a[7] - tgt.a).abs() <= 1e-10)
+        {
             return None;
         }
         pr.brake_start = b.problem.start;

@@ -89,7 +89,10 @@ impl Poly {
     /// Drops leading coefficients that are negligible against the largest one.
     fn trimmed(&self) -> Poly {
         let mut p = *self;
-        let largest = p.c.iter().take(p.deg + 1).fold(0.0_f64, |m, c| m.max(c.abs()));
+        let largest =
+            p.c.iter()
+                .take(p.deg + 1)
+                .fold(0.0_f64, |m, c| m.max(c.abs()));
         while p.deg > 0 && p.c[p.deg].abs() <= largest * 1e-14 {
             p.c[p.deg] = 0.0;
             p.deg -= 1;
@@ -113,7 +116,11 @@ impl Poly {
         if p.deg == 0 || lead == 0.0 {
             return 0.0;
         }
-        1.0 + p.c.iter().take(p.deg).fold(0.0_f64, |m, c| m.max(c.abs() / lead))
+        1.0 + p
+            .c
+            .iter()
+            .take(p.deg)
+            .fold(0.0_f64, |m, c| m.max(c.abs() / lead))
     }
 }
 
@@ -228,7 +235,10 @@ fn roots_rec(p: &Poly, lo: f64, hi: f64, out: &mut Roots) {
             // there holds exactly one root.
             let mut crit = Roots::new();
             roots_rec(&p.derivative().trimmed(), lo, hi, &mut crit);
-            let scale = p.c.iter().take(p.deg + 1).fold(0.0_f64, |m, c| m.max(c.abs()));
+            let scale =
+                p.c.iter()
+                    .take(p.deg + 1)
+                    .fold(0.0_f64, |m, c| m.max(c.abs()));
             let mut left = lo;
             let mut f_left = p.eval(lo);
             if f_left == 0.0 {
@@ -280,11 +290,7 @@ fn quadratic_roots(a: f64, b: f64, c: f64, lo: f64, hi: f64, out: &mut Roots) {
     }
     // The numerically stable pair: never subtract nearly equal numbers.
     let q = -0.5 * (b + b.signum() * disc.sqrt());
-    let (x1, x2) = if q != 0.0 {
-        (q / a, c / q)
-    } else {
-        (0.0, 0.0)
-    };
+    let (x1, x2) = if q != 0.0 { (q / a, c / q) } else { (0.0, 0.0) };
     let (x1, x2) = if x1 <= x2 { (x1, x2) } else { (x2, x1) };
     if x1 >= lo && x1 <= hi {
         out.push(x1);
@@ -314,7 +320,9 @@ fn refine(p: &Poly, mut lo: f64, mut hi: f64, f_lo: f64) -> f64 {
         } else {
             0.5 * (lo + hi)
         };
-        if (next - x).abs() <= 1e-15 * x.abs().max(1e-300) || hi - lo <= 1e-15 * hi.abs().max(lo.abs()) {
+        if (next - x).abs() <= 1e-15 * x.abs().max(1e-300)
+            || hi - lo <= 1e-15 * hi.abs().max(lo.abs())
+        {
             return next;
         }
         x = next;
@@ -334,7 +342,12 @@ mod tests {
         p.deg = coeffs.len() - 1;
         let mut out = Roots::new();
         p.roots_in(lo, hi, &mut out);
-        assert_eq!(out.as_slice().len(), expected.len(), "roots {:?}", out.as_slice());
+        assert_eq!(
+            out.as_slice().len(),
+            expected.len(),
+            "roots {:?}",
+            out.as_slice()
+        );
         for (got, want) in out.as_slice().iter().zip(expected) {
             assert!((got - want).abs() < 1e-10, "got {got}, want {want}");
         }
@@ -343,12 +356,22 @@ mod tests {
     #[test]
     fn finds_roots_of_products_of_linear_factors() {
         // (x-1)(x-2)(x-3)(x+4) = x^4 - 2x^3 - 13x^2 + 38x - 24
-        check(&[-24.0, 38.0, -13.0, -2.0, 1.0], -10.0, 10.0, &[-4.0, 1.0, 2.0, 3.0]);
+        check(
+            &[-24.0, 38.0, -13.0, -2.0, 1.0],
+            -10.0,
+            10.0,
+            &[-4.0, 1.0, 2.0, 3.0],
+        );
         check(&[-24.0, 38.0, -13.0, -2.0, 1.0], 0.0, 2.5, &[1.0, 2.0]);
         // (x-0.5)^2 (x+1) = x^3 - 0.75x + 0.25: a double root.
         check(&[0.25, -0.75, 0.0, 1.0], -2.0, 2.0, &[-1.0, 0.5]);
         // x^6 - 1 has the real roots -1 and 1.
-        check(&[-1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0], -5.0, 5.0, &[-1.0, 1.0]);
+        check(
+            &[-1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0],
+            -5.0,
+            5.0,
+            &[-1.0, 1.0],
+        );
     }
 
     #[test]

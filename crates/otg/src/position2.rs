@@ -47,14 +47,20 @@ pub(crate) fn step1(pb: &Problem, out: &mut Candidates) {
         // Cruise at the velocity limit.
         let t0 = (v_top - s.v) / a_up;
         let t2 = (f.v - v_top) / a_down;
-        let ramps = (v_top * v_top - s.v * s.v) / (2.0 * a_up) + (f.v * f.v - v_top * v_top) / (2.0 * a_down);
+        let ramps = (v_top * v_top - s.v * s.v) / (2.0 * a_up)
+            + (f.v * f.v - v_top * v_top) / (2.0 * a_down);
         accept(pb, [t0, (dp - ramps) / v_top, t2], [a_up, 0.0, a_down], out);
         // Peak velocity below the limit.
         let k = 1.0 / (2.0 * a_up) - 1.0 / (2.0 * a_down);
         let sq = (dp + s.v * s.v / (2.0 * a_up) - f.v * f.v / (2.0 * a_down)) / k;
         if sq >= 0.0 {
             let vp = v_top.signum() * sq.sqrt();
-            accept(pb, [(vp - s.v) / a_up, 0.0, (f.v - vp) / a_down], [a_up, 0.0, a_down], out);
+            accept(
+                pb,
+                [(vp - s.v) / a_up, 0.0, (f.v - vp) / a_down],
+                [a_up, 0.0, a_down],
+                out,
+            );
         }
     }
 }
@@ -77,7 +83,12 @@ pub(crate) fn step2(pb: &Problem, duration: f64) -> Option<Profile> {
             roots.clear();
             pos.roots_in(l.v_min * 1.0000001, l.v_max * 1.0000001, &mut roots);
             for &x in roots.as_slice() {
-                if accept(pb, [t0.eval(x), t1.eval(x), t2.eval(x)], [a1, 0.0, a2], &mut out) {
+                if accept(
+                    pb,
+                    [t0.eval(x), t1.eval(x), t2.eval(x)],
+                    [a1, 0.0, a2],
+                    &mut out,
+                ) {
                     return out.as_slice().last().copied();
                 }
             }

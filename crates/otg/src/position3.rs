@@ -131,7 +131,8 @@ pub(crate) fn step1(pb: &Problem, out: &mut Candidates) {
         }
 
         // Without cruise, ramps 2 and 4 merge into one; phases 3 and 4 stay empty.
-        let ramps_dv = |a1: f64, a5: f64| (2.0 * a1 * a1 - s.a * s.a - 2.0 * a5 * a5 + f.a * f.a) / (2.0 * j);
+        let ramps_dv =
+            |a1: f64, a5: f64| (2.0 * a1 * a1 - s.a * s.a - 2.0 * a5 * a5 + f.a * f.a) / (2.0 * j);
         let acc_lo = pb.lim.a_min * 1.0000001 - 1e-9;
         let acc_hi = pb.lim.a_max * 1.0000001 + 1e-9;
         let (au, ad) = (dir.a_up, dir.a_down);
@@ -140,21 +141,45 @@ pub(crate) fn step1(pb: &Problem, out: &mut Candidates) {
         {
             let cst = dv - ramps_dv(au, ad);
             let h5 = Poly::linear(cst / ad, -au / ad);
-            let n = [c((au - s.a) / j), Poly::linear(0.0, 1.0), c((au - ad) / j), Poly::ZERO, Poly::ZERO, h5, c((f.a - ad) / j)];
+            let n = [
+                c((au - s.a) / j),
+                Poly::linear(0.0, 1.0),
+                c((au - ad) / j),
+                Poly::ZERO,
+                Poly::ZERO,
+                h5,
+                c((f.a - ad) / j),
+            ];
             solve_family(pb, jerks, c(1.0), n, 0.0, f64::INFINITY, Shape::Uddu, out);
         }
         // First acceleration limit reached: x = a5.
         {
             let k0 = (dv - (2.0 * au * au - s.a * s.a + f.a * f.a) / (2.0 * j)) / au;
             let h1 = Poly::quadratic(k0, 0.0, 1.0 / (j * au));
-            let n = [c((au - s.a) / j), h1, Poly::linear(au / j, -1.0 / j), Poly::ZERO, Poly::ZERO, Poly::ZERO, Poly::linear(f.a / j, -1.0 / j)];
+            let n = [
+                c((au - s.a) / j),
+                h1,
+                Poly::linear(au / j, -1.0 / j),
+                Poly::ZERO,
+                Poly::ZERO,
+                Poly::ZERO,
+                Poly::linear(f.a / j, -1.0 / j),
+            ];
             solve_family(pb, jerks, c(1.0), n, acc_lo, acc_hi, Shape::Uddu, out);
         }
         // Second acceleration limit reached: x = a1.
         {
             let k0 = (dv - (-s.a * s.a - 2.0 * ad * ad + f.a * f.a) / (2.0 * j)) / ad;
             let h5 = Poly::quadratic(k0, 0.0, -1.0 / (j * ad));
-            let n = [Poly::linear(-s.a / j, 1.0 / j), Poly::ZERO, Poly::linear(-ad / j, 1.0 / j), Poly::ZERO, Poly::ZERO, h5, c((f.a - ad) / j)];
+            let n = [
+                Poly::linear(-s.a / j, 1.0 / j),
+                Poly::ZERO,
+                Poly::linear(-ad / j, 1.0 / j),
+                Poly::ZERO,
+                Poly::ZERO,
+                h5,
+                c((f.a - ad) / j),
+            ];
             solve_family(pb, jerks, c(1.0), n, acc_lo, acc_hi, Shape::Uddu, out);
         }
         // No limit reached: x = a1 - a5, with a1 + a5 = K / x.
@@ -170,15 +195,34 @@ pub(crate) fn step1(pb: &Problem, out: &mut Candidates) {
                 Poly::quadratic(-k / (2.0 * j), f.a / j, 1.0 / (2.0 * j)),
             ];
             let span = au - ad;
-            let (lo, hi) = if span > 0.0 { (0.0, span * 1.0000001) } else { (span * 1.0000001, 0.0) };
-            solve_family(pb, jerks, Poly::linear(0.0, 1.0), n, lo, hi, Shape::Uddu, out);
+            let (lo, hi) = if span > 0.0 {
+                (0.0, span * 1.0000001)
+            } else {
+                (span * 1.0000001, 0.0)
+            };
+            solve_family(
+                pb,
+                jerks,
+                Poly::linear(0.0, 1.0),
+                n,
+                lo,
+                hi,
+                Shape::Uddu,
+                out,
+            );
         }
     }
 }
 
 /// Velocity transition from `(v0, a0)` to `(v_target, 0)` with jerk `j` then `-j`, holding `a_lim`
 /// if it is reached. Returns the three durations.
-fn ramp_to_velocity(a0: f64, v0: f64, v_target: f64, j: f64, a_lim: f64) -> Option<(f64, f64, f64)> {
+fn ramp_to_velocity(
+    a0: f64,
+    v0: f64,
+    v_target: f64,
+    j: f64,
+    a_lim: f64,
+) -> Option<(f64, f64, f64)> {
     let sq = j * (v_target - v0) + a0 * a0 / 2.0;
     if sq < 0.0 {
         return None;
@@ -194,7 +238,13 @@ fn ramp_to_velocity(a0: f64, v0: f64, v_target: f64, j: f64, a_lim: f64) -> Opti
 
 /// Velocity transition from `(v_from, 0)` to `(vf, af)` with jerk `-j` then `j`, holding `a_lim` if
 /// it is reached. Returns the three durations.
-fn ramp_from_velocity(af: f64, vf: f64, v_from: f64, j: f64, a_lim: f64) -> Option<(f64, f64, f64)> {
+fn ramp_from_velocity(
+    af: f64,
+    vf: f64,
+    v_from: f64,
+    j: f64,
+    a_lim: f64,
+) -> Option<(f64, f64, f64)> {
     let sq = af * af / 2.0 - j * (vf - v_from);
     if sq < 0.0 {
         return None;
@@ -212,7 +262,15 @@ fn ramp_from_velocity(af: f64, vf: f64, v_from: f64, j: f64, a_lim: f64) -> Opti
 pub(crate) fn step2(pb: &Problem, duration: f64) -> Option<Profile> {
     // Standing (or coasting) still for the whole duration needs no family.
     let coast = [0.0, 0.0, 0.0, duration, 0.0, 0.0, 0.0];
-    if let Some(pr) = check_jerk_profile(pb.start, pb.target, &pb.lim, coast, UDDU(pb.lim.j_max), Shape::Uddu, true) {
+    if let Some(pr) = check_jerk_profile(
+        pb.start,
+        pb.target,
+        &pb.lim,
+        coast,
+        UDDU(pb.lim.j_max),
+        Shape::Uddu,
+        true,
+    ) {
         return Some(pr);
     }
     let mut out = Candidates::new();
@@ -252,7 +310,9 @@ fn step2_cruise(pb: &Problem, dir: Dir, duration: f64, udud: bool, out: &mut Can
     let a5_lim = if udud { dir.a_up } else { dir.a_down };
     let shape = if udud { Shape::Udud } else { Shape::Uddu };
     let ramps_dv = |a1: f64, a5: f64| {
-        (2.0 * a1 * a1 - s.a * s.a) / (2.0 * j) + a5 * a5 / (2.0 * j4) + (f.a * f.a - a5 * a5) / (2.0 * j6)
+        (2.0 * a1 * a1 - s.a * s.a) / (2.0 * j)
+            + a5 * a5 / (2.0 * j4)
+            + (f.a * f.a - a5 * a5) / (2.0 * j6)
     };
     let acc_lo = pb.lim.a_min * 1.0000001 - 1e-9;
     let acc_hi = pb.lim.a_max * 1.0000001 + 1e-9;
@@ -274,7 +334,18 @@ fn step2_cruise(pb: &Problem, dir: Dir, duration: f64, udud: bool, out: &mut Can
     {
         let cst = dv - ramps_dv(au, a5_lim);
         let h5 = Poly::linear(cst / a5_lim, -au / a5_lim);
-        let n = with_cruise(one, [c((au - s.a) / j), x, c(au / j), Poly::ZERO, c(a5_lim / j4), h5, c((f.a - a5_lim) / j6)]);
+        let n = with_cruise(
+            one,
+            [
+                c((au - s.a) / j),
+                x,
+                c(au / j),
+                Poly::ZERO,
+                c(a5_lim / j4),
+                h5,
+                c((f.a - a5_lim) / j6),
+            ],
+        );
         if solve_family(pb, jerks, one, n, 0.0, duration, shape, out) {
             return true;
         }
@@ -284,16 +355,40 @@ fn step2_cruise(pb: &Problem, dir: Dir, duration: f64, udud: bool, out: &mut Can
         let c0 = (2.0 * au * au - s.a * s.a) / (2.0 * j) + f.a * f.a / (2.0 * j6);
         let c2 = 1.0 / (2.0 * j4) - 1.0 / (2.0 * j6);
         let h1 = Poly::quadratic((dv - c0) / au, 0.0, -c2 / au);
-        let n = with_cruise(one, [c((au - s.a) / j), h1, c(au / j), Poly::ZERO, Poly::linear(0.0, 1.0 / j4), Poly::ZERO, Poly::linear(f.a / j6, -1.0 / j6)]);
+        let n = with_cruise(
+            one,
+            [
+                c((au - s.a) / j),
+                h1,
+                c(au / j),
+                Poly::ZERO,
+                Poly::linear(0.0, 1.0 / j4),
+                Poly::ZERO,
+                Poly::linear(f.a / j6, -1.0 / j6),
+            ],
+        );
         if solve_family(pb, jerks, one, n, acc_lo, acc_hi, shape, out) {
             return true;
         }
     }
     // Second limit: x = a1.
     {
-        let c0 = -s.a * s.a / (2.0 * j) + a5_lim * a5_lim / (2.0 * j4) + (f.a * f.a - a5_lim * a5_lim) / (2.0 * j6);
+        let c0 = -s.a * s.a / (2.0 * j)
+            + a5_lim * a5_lim / (2.0 * j4)
+            + (f.a * f.a - a5_lim * a5_lim) / (2.0 * j6);
         let h5 = Poly::quadratic((dv - c0) / a5_lim, 0.0, -1.0 / (j * a5_lim));
-        let n = with_cruise(one, [Poly::linear(-s.a / j, 1.0 / j), Poly::ZERO, Poly::linear(0.0, 1.0 / j), Poly::ZERO, c(a5_lim / j4), h5, c((f.a - a5_lim) / j6)]);
+        let n = with_cruise(
+            one,
+            [
+                Poly::linear(-s.a / j, 1.0 / j),
+                Poly::ZERO,
+                Poly::linear(0.0, 1.0 / j),
+                Poly::ZERO,
+                c(a5_lim / j4),
+                h5,
+                c((f.a - a5_lim) / j6),
+            ],
+        );
         if solve_family(pb, jerks, one, n, acc_lo, acc_hi, shape, out) {
             return true;
         }
@@ -304,7 +399,18 @@ fn step2_cruise(pb: &Problem, dir: Dir, duration: f64, udud: bool, out: &mut Can
         let k = j * dv + (s.a * s.a - f.a * f.a) / 2.0;
         let a1 = Poly::quadratic(k / 2.0, 0.0, 0.5);
         let a5 = Poly::quadratic(k / 2.0, 0.0, -0.5);
-        let n = with_cruise(x, [(a1 - x * s.a) * (1.0 / j), Poly::ZERO, a1 * (1.0 / j), Poly::ZERO, a5 * (1.0 / j4), Poly::ZERO, (x * f.a - a5) * (1.0 / j6)]);
+        let n = with_cruise(
+            x,
+            [
+                (a1 - x * s.a) * (1.0 / j),
+                Poly::ZERO,
+                a1 * (1.0 / j),
+                Poly::ZERO,
+                a5 * (1.0 / j4),
+                Poly::ZERO,
+                (x * f.a - a5) * (1.0 / j6),
+            ],
+        );
         let span = (dir.a_up - dir.a_down) * 1.0000001;
         let (lo, hi) = if span > 0.0 { (0.0, span) } else { (span, 0.0) };
         solve_family(pb, jerks, x, n, lo, hi, shape, out)
@@ -320,7 +426,18 @@ fn step2_cruise(pb: &Problem, dir: Dir, duration: f64, udud: bool, out: &mut Can
         for sigma in [1.0, -1.0] {
             let a1 = Poly::quadratic(sigma * r, 0.0, -sigma * r);
             let a5 = Poly::linear(0.0, 2.0 * r);
-            let n = with_cruise(d, [(a1 - d * s.a) * (1.0 / j), Poly::ZERO, a1 * (1.0 / j), Poly::ZERO, a5 * (1.0 / j4), Poly::ZERO, (d * f.a - a5) * (1.0 / j6)]);
+            let n = with_cruise(
+                d,
+                [
+                    (a1 - d * s.a) * (1.0 / j),
+                    Poly::ZERO,
+                    a1 * (1.0 / j),
+                    Poly::ZERO,
+                    a5 * (1.0 / j4),
+                    Poly::ZERO,
+                    (d * f.a - a5) * (1.0 / j6),
+                ],
+            );
             found |= solve_family(pb, jerks, d, n, -1.0, 1.0, shape, out);
             if found {
                 break;
@@ -352,7 +469,15 @@ fn step2_udud_no_cruise(pb: &Problem, dir: Dir, duration: f64, out: &mut Candida
         quad.roots_in(0.0, t, &mut sums);
         for &sum in sums.as_slice() {
             let a3 = alpha + j * sum / 2.0;
-            let n = [c((au - s.a) / j), y, c((au - a3) / j), Poly::ZERO, c((au - a3) / j), Poly::linear(sum, -1.0), c((au - f.a) / j)];
+            let n = [
+                c((au - s.a) / j),
+                y,
+                c((au - a3) / j),
+                Poly::ZERO,
+                c((au - a3) / j),
+                Poly::linear(sum, -1.0),
+                c((au - f.a) / j),
+            ];
             if solve_family(pb, jerks, one, n, 0.0, sum, Shape::Udud, out) {
                 return true;
             }
@@ -361,15 +486,34 @@ fn step2_udud_no_cruise(pb: &Problem, dir: Dir, duration: f64, out: &mut Candida
     // One hump at the limit, the other free; y is the hold of the limited hump.
     for first_limited in [true, false] {
         let beta = Poly::linear((2.0 * au - s.a - f.a - j * t) / 2.0, j / 2.0);
-        let q = (Poly::linear(2.0 * au * au - s.a * s.a - f.a * f.a - 2.0 * j * dv, 2.0 * j * au)) - beta * beta * 2.0;
+        let q = (Poly::linear(
+            2.0 * au * au - s.a * s.a - f.a * f.a - 2.0 * j * dv,
+            2.0 * j * au,
+        )) - beta * beta * 2.0;
         let d = beta * 4.0;
         // The free hump's acceleration is q / d; a3 = free + beta.
         let free = q;
         let a3 = q + beta * d;
         let n = if first_limited {
-            [d * ((au - s.a) / j), y * d, (d * au - a3) * (1.0 / j), Poly::ZERO, (free - a3) * (1.0 / j), Poly::ZERO, (free - d * f.a) * (1.0 / j)]
+            [
+                d * ((au - s.a) / j),
+                y * d,
+                (d * au - a3) * (1.0 / j),
+                Poly::ZERO,
+                (free - a3) * (1.0 / j),
+                Poly::ZERO,
+                (free - d * f.a) * (1.0 / j),
+            ]
         } else {
-            [(free - d * s.a) * (1.0 / j), Poly::ZERO, (free - a3) * (1.0 / j), Poly::ZERO, (d * au - a3) * (1.0 / j), y * d, d * ((au - f.a) / j)]
+            [
+                (free - d * s.a) * (1.0 / j),
+                Poly::ZERO,
+                (free - a3) * (1.0 / j),
+                Poly::ZERO,
+                (d * au - a3) * (1.0 / j),
+                y * d,
+                d * ((au - f.a) / j),
+            ]
         };
         if solve_family(pb, jerks, d, n, 0.0, t, Shape::Udud, out) {
             return true;
@@ -383,7 +527,15 @@ fn step2_udud_no_cruise(pb: &Problem, dir: Dir, duration: f64, out: &mut Candida
         let a1 = Poly::quadratic(0.0, -beta, 1.0);
         let a5 = Poly::linear(ff, -beta);
         let a3 = Poly::quadratic(ff, -beta, 1.0);
-        let n = [(a1 - y * s.a) * (1.0 / j), Poly::ZERO, (a1 - a3) * (1.0 / j), Poly::ZERO, (a5 - a3) * (1.0 / j), Poly::ZERO, (a5 - y * f.a) * (1.0 / j)];
+        let n = [
+            (a1 - y * s.a) * (1.0 / j),
+            Poly::ZERO,
+            (a1 - a3) * (1.0 / j),
+            Poly::ZERO,
+            (a5 - a3) * (1.0 / j),
+            Poly::ZERO,
+            (a5 - y * f.a) * (1.0 / j),
+        ];
         let lo = acc_lo + beta;
         let hi = acc_hi + beta;
         if lo < 0.0 && solve_family(pb, jerks, y, n, lo, hi.min(-1e-300), Shape::Udud, out) {

@@ -110,13 +110,6 @@ impl Default for Profile {
 }
 
 impl Profile {
-    /// A profile at rest at `s` forever (used before the first calculation).
-    pub(crate) fn hold(s: State) -> Profile {
-        let mut pr = Profile::default();
-        pr.set_jerk_phases(s, [0.0; 7], [0.0; 7]);
-        pr
-    }
-
     /// Fills the phases from durations and jerks, integrating the boundary states.
     pub(crate) fn set_jerk_phases(&mut self, start: State, t: [f64; 7], j: [f64; 7]) {
         self.t = t;
@@ -167,6 +160,11 @@ impl Profile {
     /// The jerk sequence's shape.
     pub fn shape(&self) -> Shape {
         self.shape
+    }
+
+    /// Durations of the (up to two) brake phases before the main profile.
+    pub fn brake_phase_durations(&self) -> [f64; 2] {
+        self.brake_t
     }
 
     /// Phase durations of the main profile (after the brake).
@@ -367,10 +365,14 @@ pub(crate) fn jerk_profile_within_limits(pr: &Profile, lim: &Limits) -> bool {
     let a_lo = lim.a_min - EPS_LIMIT;
     let v_hi = lim.v_max + EPS_LIMIT;
     let v_lo = lim.v_min - EPS_LIMIT;
+    // After a velocity brake the start velocity may still be beyond its limit while the first
+    // acceleration ramp brings it back; those first two phases are then exempt from the velocity check.
+    let start_outside = pr.v[0] > v_hi || pr.v[0] < v_lo;
     for i in 0..7 {
         if pr.t[i] <= 0.0 {
             continue;
         }
+        let check_velocity = i >= 2 || !start_outside;
         // The start acceleration may lie outside the limits only at the very first instant of a
         // profile that starts there; the brake pre-trajectory removes that case before.
         let a_end = pr.a[i + 1];
@@ -378,10 +380,10 @@ pub(crate) fn jerk_profile_within_limits(pr: &Profile, lim: &Limits) -> bool {
             return false;
         }
         let v_end = pr.v[i + 1];
-        if v_end > v_hi || v_end < v_lo {
+        if check_velocity && (v_end > v_hi || v_end < v_lo) {
             return false;
         }
-        if pr.j[i] != 0.0 {
+        if check_velocity && pr.j[i] != 0.0 {
             let tau = -pr.a[i] / pr.j[i];
             if tau > 0.0 && tau < pr.t[i] {
                 let (_, v, _) = integrate(tau, pr.p[i], pr.v[i], pr.a[i], pr.j[i]);

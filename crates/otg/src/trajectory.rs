@@ -51,6 +51,9 @@ impl Trajectory {
 
     /// Position extrema of every DoF over the whole trajectory.
     pub fn position_extrema(&self) -> Vec<PositionExtrema> {
-        self.profiles.iter().map(Profile::position_extrema).collect()
+        self.profiles
+            .iter()
+            .map(Profile::position_extrema)
+            .collect()
     }
 }

@@ -57,9 +57,16 @@ pub(crate) fn step2(pb: &Problem, duration: f64) -> Option<Profile> {
             let t0 = (x + (-s.a)) * (1.0 / j1);
             let t2 = (x * -1.0 + f.a) * (1.0 / j2);
             let hold = Poly::constant(duration) - t0 - t2;
-            let q = (x * x + (-s.a * s.a)) * (1.0 / (2.0 * j1)) + x * hold + (x * x * -1.0 + f.a * f.a) * (1.0 / (2.0 * j2)) + (-dv);
+            let q = (x * x + (-s.a * s.a)) * (1.0 / (2.0 * j1))
+                + x * hold
+                + (x * x * -1.0 + f.a * f.a) * (1.0 / (2.0 * j2))
+                + (-dv);
             roots.clear();
-            q.roots_in(lim.a_min * 1.0000001 - 1e-9, lim.a_max * 1.0000001 + 1e-9, &mut roots);
+            q.roots_in(
+                lim.a_min * 1.0000001 - 1e-9,
+                lim.a_max * 1.0000001 + 1e-9,
+                &mut roots,
+            );
             for &a1 in roots.as_slice() {
                 let t = [t0.eval(a1), hold.eval(a1), t2.eval(a1), 0.0, 0.0, 0.0, 0.0];
                 let jerks = [j1, 0.0, j2, 0.0, 0.0, 0.0, 0.0];
@@ -74,7 +81,11 @@ pub(crate) fn step2(pb: &Problem, duration: f64) -> Option<Profile> {
 
 fn step1_second_order(pb: &Problem, out: &mut Candidates) {
     let dv = pb.target.v - pb.start.v;
-    let a = if dv >= 0.0 { pb.lim.a_max } else { pb.lim.a_min };
+    let a = if dv >= 0.0 {
+        pb.lim.a_max
+    } else {
+        pb.lim.a_min
+    };
     let t = if dv == 0.0 { 0.0 } else { dv / a };
     if let Some(pr) = constant_acceleration(pb, t, a) {
         out.push(pr);
@@ -84,7 +95,11 @@ fn step1_second_order(pb: &Problem, out: &mut Candidates) {
 fn step2_second_order(pb: &Problem, duration: f64) -> Option<Profile> {
     let dv = pb.target.v - pb.start.v;
     if duration <= 0.0 {
-        return if dv == 0.0 { constant_acceleration(pb, 0.0, 0.0) } else { None };
+        return if dv == 0.0 {
+            constant_acceleration(pb, 0.0, 0.0)
+        } else {
+            None
+        };
     }
     let a = dv / duration;
     if a > pb.lim.a_max + EPS_LIMIT || a < pb.lim.a_min - EPS_LIMIT {

@@ -2,6 +2,9 @@
 //!
 //! The cases are made by `tools/gen_reference.py` with the PyPI package `ruckig`.
 
+// Negated comparisons such as `!(x <= tol)` are deliberate: they also catch NaN.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+
 use otg::{ControlInterface, Input, Otg, Synchronization, Trajectory};
 use serde::Deserialize;
 
@@ -30,13 +33,19 @@ fn input_of(c: &Case) -> Input {
     let mut input = Input::new(c.max_velocity.len());
     input.current_position.clone_from(&c.current_position);
     input.current_velocity.clone_from(&c.current_velocity);
-    input.current_acceleration.clone_from(&c.current_acceleration);
+    input
+        .current_acceleration
+        .clone_from(&c.current_acceleration);
     input.target_position.clone_from(&c.target_position);
     input.target_velocity.clone_from(&c.target_velocity);
     input.target_acceleration.clone_from(&c.target_acceleration);
     input.max_velocity.clone_from(&c.max_velocity);
     input.max_acceleration.clone_from(&c.max_acceleration);
-    input.max_jerk = c.max_jerk.iter().map(|j| j.unwrap_or(f64::INFINITY)).collect();
+    input.max_jerk = c
+        .max_jerk
+        .iter()
+        .map(|j| j.unwrap_or(f64::INFINITY))
+        .collect();
     input.min_velocity.clone_from(&c.min_velocity);
     input.min_acceleration.clone_from(&c.min_acceleration);
     input.synchronization = match c.synchronization.as_str() {
@@ -64,13 +73,24 @@ fn check(c: &Case) -> Option<String> {
     if let Err(e) = otg.calculate(&input, &mut traj) {
         return Some(format!("error: {e}"));
     }
-    for (dof, (ours, theirs)) in traj.independent_min_durations().iter().zip(&c.independent_min_durations).enumerate() {
+    for (dof, (ours, theirs)) in traj
+        .independent_min_durations()
+        .iter()
+        .zip(&c.independent_min_durations)
+        .enumerate()
+    {
         if !(rel_err(*ours, *theirs) <= 1e-8) {
-            return Some(format!("min duration of DoF {dof}: ours {ours}, ruckig {theirs}"));
+            return Some(format!(
+                "min duration of DoF {dof}: ours {ours}, ruckig {theirs}"
+            ));
         }
     }
     if !(rel_err(traj.duration(), c.duration) <= 1e-8) {
-        return Some(format!("duration: ours {}, ruckig {}", traj.duration(), c.duration));
+        return Some(format!(
+            "duration: ours {}, ruckig {}",
+            traj.duration(),
+            c.duration
+        ));
     }
     None
 }
@@ -81,15 +101,33 @@ fn durations_match_ruckig() {
     let mut total = 0;
     let mut failures = Vec::new();
     for (line_no, line) in text.lines().enumerate() {
-        let case: Case = serde_json::from_str(line).unwrap_or_else(|e| panic!("line {}: {e}", line_no + 1));
+        let case: Case =
+            serde_json::from_str(line).unwrap_or_else(|e| panic!("line {}: {e}", line_no + 1));
         total += 1;
         if let Some(why) = check(&case) {
-            failures.push(format!("line {} ({}, {}, {} DoF): {why}", line_no + 1, case.category, case.synchronization, case.max_velocity.len()));
+            failures.push(format!(
+                "line {} ({}, {}, {} DoF): {why}",
+                line_no + 1,
+                case.category,
+                case.synchronization,
+                case.max_velocity.len()
+            ));
         }
     }
-    for f in failures.iter().take(if std::env::var_os("OTG_ALL").is_some() { usize::MAX } else { 40 }) {
+    for f in failures
+        .iter()
+        .take(if std::env::var_os("OTG_ALL").is_some() {
+            usize::MAX
+        } else {
+            40
+        })
+    {
         eprintln!("{f}");
     }
     assert!(total > 5000, "only {total} reference cases");
-    assert!(failures.is_empty(), "{} of {total} reference cases disagree", failures.len());
+    assert!(
+        failures.is_empty(),
+        "{} of {total} reference cases disagree",
+        failures.len()
+    );
 }
