@@ -45,12 +45,17 @@ fn directions(lim: &Limits) -> [Dir; 2] {
 }
 
 /// Homogenised final position `p(x) d(x)^3` for durations `n_i(x) / d(x)`.
-fn final_position_poly(s: State, jerks: &[f64; 7], d: Poly, n: &[Poly; 7]) -> Poly {
+/// For cruise families (`cruise`), the acceleration is exactly zero in phase 3; dropping its
+/// numerically non-zero residue keeps the long cruise from swamping the polynomial.
+fn final_position_poly(s: State, jerks: &[f64; 7], d: Poly, n: &[Poly; 7], cruise: bool) -> Poly {
     let d2 = d * d;
     let mut a = d * s.a;
     let mut v = d2 * s.v;
     let mut p = d2 * d * s.p;
     for i in 0..7 {
+        if cruise && i == 3 {
+            a = Poly::ZERO;
+        }
         let ni = n[i];
         if ni == Poly::ZERO {
             continue;
@@ -75,7 +80,8 @@ fn solve_family(
     shape: Shape,
     out: &mut Candidates,
 ) -> bool {
-    let residual = final_position_poly(pb.start, &jerks, d, &n) - d * d * d * pb.target.p;
+    let cruise = n[3] != Poly::ZERO;
+    let residual = final_position_poly(pb.start, &jerks, d, &n, cruise) - d * d * d * pb.target.p;
     let (lo, hi) = if lo <= hi { (lo, hi) } else { (hi, lo) };
     let bound = residual.root_bound();
     let lo = lo.max(-bound);

@@ -119,7 +119,17 @@ impl Profile {
         self.v[0] = start.v;
         self.a[0] = start.a;
         for i in 0..7 {
-            let (p, v, a) = integrate(t[i], self.p[i], self.v[i], self.a[i], j[i]);
+            let (p, v, mut a) = integrate(t[i], self.p[i], self.v[i], self.a[i], j[i]);
+            // A ramp that ends in a hold at (numerically almost) zero acceleration is a cruise; an
+            // unsnapped residue of 1e-15 would make the velocity drift over a long cruise.
+            if i < 6
+                && j[i] != 0.0
+                && j[i + 1] == 0.0
+                && t[i + 1] > 0.0
+                && a.abs() < 1e-12 * self.a[i].abs().max(1.0)
+            {
+                a = 0.0;
+            }
             self.p[i + 1] = p;
             self.v[i + 1] = v;
             self.a[i + 1] = a;

@@ -1,0 +1,310 @@
+//! Random problems and the property checks shared by `tests/random.rs` and `examples/random_check.rs`.
+
+#![allow(dead_code)]
+
+use otg::{ControlInterface, DurationDiscretization, Input, Otg, Synchronization, Trajectory};
+
+/// SplitMix64: a tiny seeded generator, so the cases are the same on every run.
+pub struct Rng(u64);
+
+impl Rng {
+    pub fn new(seed: u64) -> Rng {
+        Rng(seed)
+    }
+
+    pub fn next_u64(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    }
+
+    /// Uniform in `[lo, hi)`.
+    pub fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
+        let unit = (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64;
+        lo + (hi - lo) * unit
+    }
+
+    pub fn below(&mut self, n: usize) -> usize {
+        (self.next_u64() % n as u64) as usize
+    }
+
+    pub fn chance(&mut self, p: f64) -> bool {
+        self.uniform(0.0, 1.0) < p
+    }
+}
+
+/// The kind of random problem.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Kind {
+    RestToRest,
+    /// Arbitrary current and target states inside the limits (no brake needed).
+    Arbitrary,
+    /// Current states outside the limits: a brake pre-trajectory runs first.
+    Brake,
+    /// Infinite jerk limit.
+    SecondOrder,
+    /// Velocity interface.
+    Velocity,
+}
+
+pub const KINDS: [Kind; 5] = [
+    Kind::RestToRest,
+    Kind::Arbitrary,
+    Kind::Brake,
+    Kind::SecondOrder,
+    Kind::Velocity,
+];
+
+const SYNCS: [Synchronization; 4] = [
+    Synchronization::Time,
+    Synchronization::TimeIfNecessary,
+    Synchronization::Phase,
+    Synchronization::None,
+];
+
+/// A random problem of `kind` with 1 to 7 DoFs.
+pub fn random_input(rng: &mut Rng, kind: Kind) -> Input {
+    let dofs = 1 + rng.below(7);
+    let mut input = Input::new(dofs);
+    input.synchronization = SYNCS[rng.below(4)];
+    let asymmetric = rng.chance(0.3);
+    let mut v_min = vec![0.0; dofs];
+    let mut a_min = vec![0.0; dofs];
+    for d in 0..dofs {
+        let v_max = rng.uniform(0.1, 5.0);
+        let a_max = rng.uniform(0.1, 10.0);
+        let j_max = if kind == Kind::SecondOrder {
+            f64::INFINITY
+        } else {
+            rng.uniform(0.5, 50.0)
+        };
+        v_min[d] = if asymmetric {
+            -rng.uniform(0.1, 5.0)
+        } else {
+            -v_max
+        };
+        a_min[d] = if asymmetric {
+            -rng.uniform(0.1, 10.0)
+        } else {
+            -a_max
+        };
+        input.max_velocity[d] = v_max;
+        input.max_acceleration[d] = a_max;
+        input.max_jerk[d] = j_max;
+        input.current_position[d] = rng.uniform(-5.0, 5.0);
+        input.target_position[d] = if rng.chance(0.05) {
+            input.current_position[d]
+        } else {
+            rng.uniform(-5.0, 5.0)
+        };
+        match kind {
+            Kind::RestToRest => {}
+            Kind::Arbitrary | Kind::Velocity => {
+                // Draw states whose velocity stays inside the limits when the acceleration is
+                // ramped out at full jerk, so that no brake is needed.
+                loop {
+                    let v0 = rng.uniform(v_min[d], v_max);
+                    let a0 = rng.uniform(a_min[d], a_max);
+                    let v_end = v0 + a0 * a0.abs() / (2.0 * j_max);
+                    if kind == Kind::Velocity || (v_end <= v_max && v_end >= v_min[d]) {
+                        input.current_velocity[d] = v0;
+                        input.current_acceleration[d] = a0;
+                        break;
+                    }
+                }
+                loop {
+                    let vf = rng.uniform(v_min[d], v_max);
+                    let af = if rng.chance(0.6) {
+                        rng.uniform(a_min[d], a_max)
+                    } else {
+                        0.0
+                    };
+                    let v_before = vf - af * af.abs() / (2.0 * j_max);
+                    if kind == Kind::Velocity || (v_before <= v_max && v_before >= v_min[d]) {
+                        input.target_velocity[d] = if rng.chance(0.15) { 0.0 } else { vf };
+                        input.target_acceleration[d] = if input.target_velocity[d] == 0.0 {
+                            0.0
+                        } else {
+                            af
+                        };
+                        break;
+                    }
+                }
+            }
+            Kind::Brake => {
+                input.current_velocity[d] = rng.uniform(2.0 * v_min[d], 2.0 * v_max);
+                input.current_acceleration[d] = rng.uniform(2.0 * a_min[d], 2.0 * a_max);
+                input.target_velocity[d] = if rng.chance(0.5) {
+                    rng.uniform(v_min[d], v_max) * 0.5
+                } else {
+                    0.0
+                };
+            }
+            Kind::SecondOrder => {
+                input.current_velocity[d] = if rng.chance(0.5) {
+                    rng.uniform(v_min[d], v_max)
+                } else {
+                    0.0
+                };
+                input.target_velocity[d] = if rng.chance(0.5) {
+                    rng.uniform(v_min[d], v_max)
+                } else {
+                    0.0
+                };
+            }
+        }
+    }
+    if asymmetric {
+        input.min_velocity = Some(v_min);
+        input.min_acceleration = Some(a_min);
+    }
+    if kind == Kind::Velocity {
+        input.control_interface = ControlInterface::Velocity;
+    }
+    if rng.chance(0.1) {
+        input.minimum_duration = Some(rng.uniform(0.0, 10.0));
+    }
+    if rng.chance(0.1) {
+        input.duration_discretization = DurationDiscretization::Discrete;
+    }
+    input
+}
+
+/// Tolerances of the checks.
+const EPS_PV: f64 = 1e-8;
+const EPS_A: f64 = 1e-10;
+const EPS_LIMIT: f64 = 1e-12;
+/// Samples per DoF in the dense limit check, on top of phase boundaries and velocity extrema.
+const SAMPLES: usize = 64;
+
+/// Solves `input` and checks every property; returns a description of the first violation.
+pub fn check(
+    input: &Input,
+    kind: Kind,
+    otg: &mut Otg,
+    traj: &mut Trajectory,
+) -> Result<(), String> {
+    otg.calculate(input, traj)
+        .map_err(|e| format!("calculation failed: {e}"))?;
+    let duration = traj.duration();
+    if !duration.is_finite() || duration < 0.0 {
+        return Err(format!("duration {duration}"));
+    }
+    if let Some(min) = input.minimum_duration
+        && input.synchronization != Synchronization::None
+        && duration < min - 1e-12
+    {
+        return Err(format!("duration {duration} below minimum {min}"));
+    }
+    if input.duration_discretization == DurationDiscretization::Discrete
+        && input.synchronization != Synchronization::None
+    {
+        let cycles = duration / 0.001;
+        if (cycles - cycles.round()).abs() > 1e-6 {
+            return Err(format!(
+                "duration {duration} is not a multiple of the cycle"
+            ));
+        }
+    }
+    let position_interface = input.control_interface == ControlInterface::Position;
+    for (d, pr) in traj.profiles().iter().enumerate() {
+        let t_end = pr.duration();
+        if !t_end.is_finite() {
+            return Err(format!("DoF {d}: duration {t_end}"));
+        }
+        if t_end > duration * (1.0 + 1e-12) + 1e-12 {
+            return Err(format!(
+                "DoF {d} ends at {t_end}, after the trajectory's {duration}"
+            ));
+        }
+        let target_moves = input.target_velocity[d] != 0.0 || input.target_acceleration[d] != 0.0;
+        let synchronised = match input.synchronization {
+            Synchronization::Time | Synchronization::Phase => true,
+            Synchronization::TimeIfNecessary => target_moves,
+            _ => false,
+        };
+        if synchronised && (t_end - duration).abs() > 1e-9 * duration.max(1.0) {
+            return Err(format!(
+                "DoF {d} ends at {t_end}, not with the others at {duration}"
+            ));
+        }
+        let end = pr.at_time(t_end);
+        if position_interface && !((end.position - input.target_position[d]).abs() <= EPS_PV) {
+            return Err(format!(
+                "DoF {d}: final position {} vs {}",
+                end.position, input.target_position[d]
+            ));
+        }
+        if !((end.velocity - input.target_velocity[d]).abs() <= EPS_PV) {
+            return Err(format!(
+                "DoF {d}: final velocity {} vs {}",
+                end.velocity, input.target_velocity[d]
+            ));
+        }
+        // With infinite jerk the acceleration at the end instant is not defined.
+        if kind != Kind::SecondOrder
+            && !((end.acceleration - input.target_acceleration[d]).abs() <= EPS_A)
+        {
+            return Err(format!(
+                "DoF {d}: final acceleration {} vs {}",
+                end.acceleration, input.target_acceleration[d]
+            ));
+        }
+        if kind == Kind::Brake {
+            // While braking the state is outside the limits by construction.
+            continue;
+        }
+        let v_max = input.max_velocity[d];
+        let a_max = input.max_acceleration[d];
+        let v_min = input.min_velocity.as_ref().map_or(-v_max, |v| v[d]);
+        let a_min = input.min_acceleration.as_ref().map_or(-a_max, |a| a[d]);
+        let j_max = input.max_jerk[d];
+        let check_sample = |t: f64| -> Result<(), String> {
+            let s = pr.at_time(t);
+            if s.acceleration > a_max + EPS_LIMIT || s.acceleration < a_min - EPS_LIMIT {
+                return Err(format!(
+                    "DoF {d}: acceleration {} at t={t} outside [{a_min}, {a_max}]",
+                    s.acceleration
+                ));
+            }
+            if position_interface
+                && (s.velocity > v_max + EPS_LIMIT || s.velocity < v_min - EPS_LIMIT)
+            {
+                return Err(format!(
+                    "DoF {d}: velocity {} at t={t} outside [{v_min}, {v_max}]",
+                    s.velocity
+                ));
+            }
+            if s.jerk.abs() > j_max * (1.0 + EPS_LIMIT) {
+                return Err(format!("DoF {d}: jerk {} at t={t} above {j_max}", s.jerk));
+            }
+            Ok(())
+        };
+        for k in 0..=SAMPLES {
+            check_sample(t_end * k as f64 / SAMPLES as f64)?;
+        }
+        // Phase boundaries (just inside each phase) and the velocity extremum inside each phase.
+        let mut t0 = pr.brake_phase_durations().iter().sum::<f64>();
+        let durations = pr.phase_durations();
+        let jerks = pr.phase_jerks();
+        for i in 0..7 {
+            let dt = durations[i];
+            if dt <= 0.0 {
+                continue;
+            }
+            check_sample(t0)?;
+            check_sample(t0 + dt * (1.0 - 1e-12))?;
+            if jerks[i] != 0.0 {
+                let a_start = pr.at_time(t0).acceleration;
+                let tau = -a_start / jerks[i];
+                if tau > 0.0 && tau < dt {
+                    check_sample(t0 + tau)?;
+                }
+            }
+            t0 += dt;
+        }
+    }
+    Ok(())
+}
