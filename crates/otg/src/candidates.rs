@@ -49,3 +49,42 @@ impl Candidates {
         self.items[..self.len].sort_by(|a, b| a.main_duration().total_cmp(&b.main_duration()));
     }
 }
+
+/// Receives valid profiles while a family is solved.
+pub(crate) trait Sink {
+    /// Offers a valid profile; returns whether the sink took it (and the search may stop).
+    fn offer(&mut self, pr: Profile) -> bool;
+}
+
+impl Sink for Candidates {
+    fn offer(&mut self, pr: Profile) -> bool {
+        self.push(pr);
+        true
+    }
+}
+
+/// Keeps the first valid profile of the requested duration.
+pub(crate) struct First {
+    duration: f64,
+    pub(crate) found: Option<Profile>,
+}
+
+impl First {
+    pub(crate) fn new(duration: f64) -> First {
+        First {
+            duration,
+            found: None,
+        }
+    }
+}
+
+impl Sink for First {
+    fn offer(&mut self, pr: Profile) -> bool {
+        if self.found.is_none()
+            && (pr.main_duration() - self.duration).abs() <= 1e-8 * self.duration.max(1.0)
+        {
+            self.found = Some(pr);
+        }
+        self.found.is_some()
+    }
+}

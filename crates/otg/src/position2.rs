@@ -1,12 +1,12 @@
 //! Acceleration-limited position profiles (infinite jerk limit): accelerate, cruise, decelerate.
 
-use crate::candidates::Candidates;
+use crate::candidates::{Candidates, First, Sink};
 use crate::poly::{Poly, Roots};
 use crate::position3::Problem;
 use crate::profile::{EPS_LIMIT, EPS_PV, Profile, Shape};
 
 /// Checks a three-phase constant-acceleration candidate and adds it to `out`.
-fn accept(pb: &Problem, t: [f64; 3], acc: [f64; 3], out: &mut Candidates) -> bool {
+fn accept(pb: &Problem, t: [f64; 3], acc: [f64; 3], out: &mut impl Sink) -> bool {
     let total = t[0] + t[1] + t[2];
     if !total.is_finite() {
         return false;
@@ -35,8 +35,7 @@ fn accept(pb: &Problem, t: [f64; 3], acc: [f64; 3], out: &mut Candidates) -> boo
             return false;
         }
     }
-    out.push(pr);
-    true
+    out.offer(pr)
 }
 
 /// Step 1: time-optimal candidates for both directions.
@@ -70,7 +69,7 @@ pub(crate) fn step2(pb: &Problem, duration: f64) -> Option<Profile> {
     let (s, f, l) = (pb.start, pb.target, pb.lim);
     let dp = f.p - s.p;
     let t = duration;
-    let mut out = Candidates::new();
+    let mut out = First::new(duration);
     let vp = Poly::linear(0.0, 1.0);
     let mut roots = Roots::new();
     for a1 in [l.a_max, l.a_min] {
@@ -89,7 +88,7 @@ pub(crate) fn step2(pb: &Problem, duration: f64) -> Option<Profile> {
                     [a1, 0.0, a2],
                     &mut out,
                 ) {
-                    return out.as_slice().last().copied();
+                    return out.found;
                 }
             }
         }
@@ -118,7 +117,7 @@ pub(crate) fn step2(pb: &Problem, duration: f64) -> Option<Profile> {
                     accept(pb, [tl, 0.0, tr], [a1, 0.0, (f.v - x) / tr], &mut out)
                 };
                 if ok {
-                    return out.as_slice().last().copied();
+                    return out.found;
                 }
             }
         }

@@ -6,7 +6,7 @@
 //! durations are then rational functions `n_i(x) / d(x)`, and the final-position constraint becomes a
 //! polynomial in `x` whose real roots are the candidates. Every candidate is checked by integrating it.
 
-use crate::candidates::Candidates;
+use crate::candidates::{Candidates, First, Sink};
 use crate::poly::{Poly, Roots};
 use crate::profile::{Limits, Profile, Shape, State, check_jerk_profile};
 
@@ -78,7 +78,7 @@ fn solve_family(
     lo: f64,
     hi: f64,
     shape: Shape,
-    out: &mut Candidates,
+    out: &mut impl Sink,
 ) -> bool {
     let cruise = n[3] != Poly::ZERO;
     let residual = final_position_poly(pb.start, &jerks, d, &n, cruise) - d * d * d * pb.target.p;
@@ -99,8 +99,7 @@ fn solve_family(
             t[i] = n[i].eval(x) / dv;
         }
         if let Some(pr) = check_jerk_profile(pb.start, pb.target, &pb.lim, t, jerks, shape, true) {
-            out.push(pr);
-            found = true;
+            found |= out.offer(pr);
         }
     }
     found
@@ -279,34 +278,27 @@ pub(crate) fn step2(pb: &Problem, duration: f64) -> Option<Profile> {
     ) {
         return Some(pr);
     }
-    let mut out = Candidates::new();
+    let mut out = First::new(duration);
     for dir in directions(&pb.lim) {
         if step2_cruise(pb, dir, duration, false, &mut out) {
-            return pick(&out, duration);
+            return out.found;
         }
     }
     for dir in directions(&pb.lim) {
         if step2_cruise(pb, dir, duration, true, &mut out) {
-            return pick(&out, duration);
+            return out.found;
         }
     }
     for dir in directions(&pb.lim) {
         if step2_udud_no_cruise(pb, dir, duration, &mut out) {
-            return pick(&out, duration);
+            return out.found;
         }
     }
     None
 }
 
-fn pick(out: &Candidates, duration: f64) -> Option<Profile> {
-    out.as_slice()
-        .iter()
-        .find(|p| (p.main_duration() - duration).abs() <= 1e-8 * duration.max(1.0))
-        .copied()
-}
-
 /// Step-2 families with a cruise phase at zero acceleration (phase 3 absorbs the remaining time).
-fn step2_cruise(pb: &Problem, dir: Dir, duration: f64, udud: bool, out: &mut Candidates) -> bool {
+fn step2_cruise(pb: &Problem, dir: Dir, duration: f64, udud: bool, out: &mut First) -> bool {
     let (s, f) = (pb.start, pb.target);
     let dv = f.v - s.v;
     let j = dir.j;
@@ -454,7 +446,7 @@ fn step2_cruise(pb: &Problem, dir: Dir, duration: f64, udud: bool, out: &mut Can
 }
 
 /// Step-2 families of shape UDUD without cruise: the middle acceleration `a3` is free.
-fn step2_udud_no_cruise(pb: &Problem, dir: Dir, duration: f64, out: &mut Candidates) -> bool {
+fn step2_udud_no_cruise(pb: &Problem, dir: Dir, duration: f64, out: &mut First) -> bool {
     let (s, f) = (pb.start, pb.target);
     let dv = f.v - s.v;
     let j = dir.j;
