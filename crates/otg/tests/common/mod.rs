@@ -1,6 +1,9 @@
 //! Random problems and the property checks shared by `tests/random.rs` and `examples/random_check.rs`.
 
+// Each user of this module needs only part of it.
 #![allow(dead_code)]
+// Negated comparisons such as `!(err <= tol)` are deliberate: they also catch NaN.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 use otg::{ControlInterface, DurationDiscretization, Input, Otg, Synchronization, Trajectory};
 
