@@ -98,3 +98,50 @@ fn json_output_has_the_documented_fields() {
         serde_json::from_str(&render_json(&report.diagnostics, &report.map)).expect("valid JSON");
     insta::assert_json_snapshot!("json_E0101_missing_semicolon", json);
 }
+
+/// Every real-world file under `tests/corpus/` parses without a syntax error (see its README for
+/// where each file comes from).
+#[test]
+fn corpus_parses_without_errors() {
+    let report = check_paths(&[PathBuf::from("tests/corpus")], true);
+    let files = report.map.files().iter().filter(|f| f.readable).count();
+    let errors: Vec<String> = report
+        .diagnostics
+        .iter()
+        .filter(|d| d.is_error())
+        .map(|d| render_text(d, &report.map))
+        .collect();
+    eprintln!("corpus: {}", report.summary());
+    assert!(files >= 10, "corpus has only {files} files");
+    assert!(errors.is_empty(), "{}", errors.join("\n"));
+}
+
+/// Files of a controller backup know their task (`RAPID/TASKn/{PROGMOD,SYSMOD}`).
+#[test]
+fn backup_files_are_grouped_by_task() {
+    let report = check_paths(&[PathBuf::from("tests/corpus/SDEBEUL-Kraker1")], true);
+    let mut tasks: Vec<(String, String)> = report
+        .units
+        .iter()
+        .map(|u| {
+            let f = report.map.file(u.file);
+            let name = f
+                .path
+                .file_name()
+                .and_then(|n| n.to_str())
+                .unwrap_or("")
+                .to_owned();
+            (u.task.clone().unwrap_or_default(), name)
+        })
+        .collect();
+    tasks.sort();
+    assert!(
+        tasks.contains(&("TASK1".to_owned(), "user.sys".to_owned())),
+        "{tasks:?}"
+    );
+    assert!(
+        tasks.contains(&("TASK3".to_owned(), "m_Main.mod".to_owned())),
+        "{tasks:?}"
+    );
+    assert!(tasks.iter().all(|(t, _)| !t.is_empty()), "{tasks:?}");
+}
