@@ -1,7 +1,22 @@
-//! `rapidvc run FILE_OR_DIR... [--robot R] [--tp-input FILE] [--io FILE] [--trace FILE.csv] ...`.
+//! `rapidvc run FILE_OR_DIR... [--tp-input FILE] [--io FILE] [--max-instructions N]`.
+//!
+//! TP output goes to stdout, one line per `TPWrite`; diagnostics, runtime errors and the summary
+//! line (virtual time, instructions executed) go to stderr. Exit status: 0 normal end (also after
+//! `EXIT` or `Stop`), 1 load or check errors, 2 usage or IO problems, 3 a runtime error.
 
+use std::io::{IsTerminal as _, Read as _, Write};
 use std::path::PathBuf;
 use std::process::ExitCode;
+
+use crate::controller::{Controller, IoConfig, SignalTable};
+use crate::exec::{self, End, ExecError, RunOptions};
+use crate::pendant::ScriptedPendant;
+use crate::rapid::ast::Span;
+use crate::rapid::diag;
+use crate::rapid::source::SourceMap;
+
+/// Exit status of a runtime error.
+pub const EXIT_RUNTIME: u8 = 3;
 
 #[derive(Debug, clap::Args)]
 pub struct RunArgs {
@@ -37,6 +52,158 @@ pub struct RunArgs {
     pub max_instructions: Option<u64>,
 }
 
-pub fn run(_args: RunArgs) -> ExitCode {
-    super::not_yet("run", 5)
+/// Writes to stdout; a closed pipe (`| head`) silently discards the rest.
+struct Stdout(std::io::BufWriter<std::io::Stdout>);
+
+impl Write for Stdout {
+    fn write(&mut self, buf: &[u8]) -> std::io::Result<usize> {
+        match self.0.write(buf) {
+            Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(buf.len()),
+            r => r,
+        }
+    }
+
+    fn flush(&mut self) -> std::io::Result<()> {
+        match self.0.flush() {
+            Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
+            r => r,
+        }
+    }
+}
+
+fn usage(msg: impl std::fmt::Display) -> ExitCode {
+    eprintln!("error: {msg}");
+    ExitCode::from(super::EXIT_USAGE)
+}
+
+pub fn run(args: RunArgs) -> ExitCode {
+    // Options that need the motion system are refused rather than ignored.
+    for (given, flag) in [
+        (args.robot.is_some(), "--robot"),
+        (args.trace.is_some(), "--trace"),
+        (args.events.is_some(), "--events"),
+        (args.plot.is_some(), "--plot"),
+        (args.summary.is_some(), "--summary"),
+        (args.cycle_ms != 4.0, "--cycle-ms"),
+    ] {
+        if given {
+            return usage(format!(
+                "{flag} needs the motion system (issue 6), which is not available yet"
+            ));
+        }
+    }
+    let signals = match &args.io {
+        None => SignalTable::from_config(&IoConfig::default_with_signals()),
+        Some(path) => match std::fs::read_to_string(path) {
+            Ok(text) => IoConfig::from_toml_str(&text).and_then(|c| SignalTable::from_config(&c)),
+            Err(e) => return usage(format!("cannot read {}: {e}", path.display())),
+        },
+    };
+    let signals = match signals {
+        Ok(s) => s,
+        Err(e) => {
+            return usage(format!(
+                "{}: {e}",
+                args.io.as_deref().unwrap_or("defaults".as_ref()).display()
+            ));
+        }
+    };
+    let script = match &args.tp_input {
+        Some(path) => match std::fs::read_to_string(path) {
+            Ok(t) => t,
+            Err(e) => return usage(format!("cannot read {}: {e}", path.display())),
+        },
+        None if !std::io::stdin().is_terminal() => {
+            let mut t = String::new();
+            if let Err(e) = std::io::stdin().read_to_string(&mut t) {
+                return usage(format!("cannot read the TP answers from stdin: {e}"));
+            }
+            t
+        }
+        None => String::new(),
+    };
+
+    let report = super::check::check_paths(&args.paths, false);
+    for d in &report.diagnostics {
+        eprintln!("{}", diag::render_text(d, &report.map));
+    }
+    if report.io_problem {
+        return ExitCode::from(super::EXIT_USAGE);
+    }
+    if report.errors() > 0 {
+        eprintln!("{}", report.summary());
+        return ExitCode::from(1);
+    }
+    let modules: Vec<_> = report.units.iter().flat_map(|u| &u.unit.modules).collect();
+    let (program, diags) = exec::load(&modules, &signals);
+    for d in &diags {
+        eprintln!("{}", diag::render_text(d, &report.map));
+    }
+    let Some(program) = program else {
+        eprintln!(
+            "{} load errors",
+            diags.iter().filter(|d| d.is_error()).count()
+        );
+        return ExitCode::from(1);
+    };
+
+    let mut controller = Controller::new(signals);
+    let mut pendant =
+        ScriptedPendant::new(Stdout(std::io::BufWriter::new(std::io::stdout())), &script);
+    let options = RunOptions {
+        max_instructions: args.max_instructions.unwrap_or(u64::MAX),
+        ..RunOptions::default()
+    };
+    let run = exec::run(&program, &mut controller, &mut pendant, "main", options);
+    drop(pendant);
+    let summary = format!(
+        "virtual time {:.3} s, {} instructions executed",
+        run.virtual_time_ns as f64 / 1e9,
+        run.instructions
+    );
+    match run.result {
+        Ok(end) => {
+            let how = match end {
+                End::Normal => "program ended",
+                End::Exit => "program ended by EXIT",
+                End::Stop => "program stopped by Stop",
+            };
+            eprintln!("{how}; {summary}");
+            ExitCode::SUCCESS
+        }
+        Err(e) => {
+            eprintln!("{}", render_error(&e, &report.map));
+            eprintln!("task stopped; {summary}");
+            ExitCode::from(EXIT_RUNTIME)
+        }
+    }
+}
+
+/// `file:line:col` of a span; the BASE module has no file.
+pub fn location(span: Span, map: &SourceMap) -> String {
+    match map.get(span.file) {
+        Some(f) => {
+            let (start, _) = map.line_col(span);
+            format!("{}:{}:{}", f.path.display(), start.line, start.col)
+        }
+        None => "<BASE>".to_string(),
+    }
+}
+
+/// A runtime error as the user sees it: the message, where, and the call stack.
+pub fn render_error(e: &ExecError, map: &SourceMap) -> String {
+    use std::fmt::Write as _;
+    let mut s = format!("error: {e}");
+    if let Some(span) = e.location() {
+        let _ = write!(s, "\n  --> {}", location(span, map));
+    }
+    for entry in e.stack() {
+        let _ = write!(
+            s,
+            "\n  in {} at {}",
+            entry.routine,
+            location(entry.span, map)
+        );
+    }
+    s
 }

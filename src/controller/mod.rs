@@ -1,1 +1,148 @@
-//! The virtual controller: virtual clock, tasks and scheduler, signals, world zones and the PERS store (issue 5 onwards).
+//! The virtual controller: virtual clock, signals with stimuli and the port to the motion system.
+//!
+//! The interpreter (`exec`) talks to the world only through [`Controller`]: it reads and advances
+//! the clock, reads and writes signals, and hands motion instructions to a [`MotionPort`]. The
+//! default port, [`NoMotion`], rejects every motion instruction with a clear error until the motion
+//! system (issue 6) plugs in its own port. One `Controller` belongs to one task; interrupts and
+//! several tasks will share the clock and signals through a scheduler above this type.
+//!
+//! PERS data currently lives in the interpreter's module storage (one task); the shared PERS store
+//! of the multi-task controller belongs here when tasks arrive.
+
+pub mod clock;
+pub mod signals;
+
+use crate::exec::value::Value;
+use crate::rapid::ast::Span;
+pub use clock::VirtualClock;
+pub use signals::{IoConfig, Signal, SignalKind, SignalTable};
+
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum ControllerError {
+    #[error("I/O configuration: {message}")]
+    IoConfig { message: String },
+}
+
+/// One evaluated argument of a motion instruction or function.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MotionArg {
+    /// The parameter name for optional arguments and switches (`\V`, `\WObj`, `\Conc`), `None` for
+    /// required arguments, which come in the order of the instruction's signature.
+    pub name: Option<String>,
+    /// The argument value; `Value::Unit` for switches.
+    pub value: Value,
+}
+
+/// A motion instruction or function call as the interpreter hands it to the motion system.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MotionRequest<'a> {
+    /// The instruction name in its canonical spelling (`MoveL`, `CRobT`, …).
+    pub instruction: &'static str,
+    pub args: &'a [MotionArg],
+    /// The instruction in the source, for events and error messages.
+    pub location: Span,
+}
+
+/// Why a motion instruction could not be carried out.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum MotionFailure {
+    #[error(
+        "instruction {instruction} requires the motion system (issue 6), which is not available yet"
+    )]
+    Unavailable { instruction: &'static str },
+    /// A RAPID error (catchable by ERROR handlers) such as `ERR_ROBLIMIT`.
+    #[error("{message}")]
+    Rapid {
+        errno_name: &'static str,
+        message: String,
+    },
+}
+
+/// The motion system as the interpreter sees it.
+pub trait MotionPort: Send {
+    /// Executes a motion instruction (`MoveL`, `VelSet`, …). It may advance the clock, for example
+    /// to the time a stop point is reached.
+    fn instruction(
+        &mut self,
+        request: &MotionRequest<'_>,
+        clock: &mut VirtualClock,
+    ) -> Result<(), MotionFailure>;
+
+    /// Evaluates a motion function (`CRobT`, `CJointT`, …).
+    fn function(
+        &mut self,
+        request: &MotionRequest<'_>,
+        clock: &mut VirtualClock,
+    ) -> Result<Value, MotionFailure>;
+
+    /// The program ended: let the robot finish its queued motion.
+    fn finish(&mut self, clock: &mut VirtualClock) -> Result<(), MotionFailure>;
+}
+
+/// The motion port used until the motion system exists: every request fails with a clear message.
+#[derive(Debug, Default, Clone, Copy)]
+pub struct NoMotion;
+
+impl MotionPort for NoMotion {
+    fn instruction(
+        &mut self,
+        request: &MotionRequest<'_>,
+        _clock: &mut VirtualClock,
+    ) -> Result<(), MotionFailure> {
+        Err(MotionFailure::Unavailable {
+            instruction: request.instruction,
+        })
+    }
+
+    fn function(
+        &mut self,
+        request: &MotionRequest<'_>,
+        _clock: &mut VirtualClock,
+    ) -> Result<Value, MotionFailure> {
+        Err(MotionFailure::Unavailable {
+            instruction: request.instruction,
+        })
+    }
+
+    fn finish(&mut self, _clock: &mut VirtualClock) -> Result<(), MotionFailure> {
+        Ok(())
+    }
+}
+
+/// The controller state one task's interpreter works against.
+pub struct Controller {
+    pub clock: VirtualClock,
+    pub signals: SignalTable,
+    pub motion: Box<dyn MotionPort>,
+}
+
+impl Controller {
+    /// A controller with the given signal table and no motion system.
+    pub fn new(signals: SignalTable) -> Controller {
+        Controller {
+            clock: VirtualClock::default(),
+            signals,
+            motion: Box::new(NoMotion),
+        }
+    }
+
+    /// Advances virtual time, applying every signal change that falls due on the way.
+    pub fn advance_to(&mut self, t_ns: u64) {
+        self.signals.apply_until(t_ns);
+        self.clock.advance_to(t_ns);
+    }
+}
+
+impl Default for Controller {
+    fn default() -> Self {
+        // The default configuration is valid by construction.
+        let signals = SignalTable::from_config(&IoConfig {
+            defaults: true,
+            ..IoConfig::default()
+        })
+        .unwrap_or_default();
+        Controller::new(signals)
+    }
+}

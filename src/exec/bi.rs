@@ -1,0 +1,1003 @@
+//! Implementations of the built-in routines listed in `builtins.rs`.
+//!
+//! Arguments arrive in signature order (`args[i]` is parameter `i`); absent optional arguments
+//! are `BArg::None`. Angles are degrees; times are virtual.
+
+use super::builtins::{self, B};
+use super::error::{ExecError, errno_of};
+use super::interp::{Machine, Place, R, Unwind};
+use super::ir::BArg;
+use super::rapid_pose as rp;
+use super::value::{self, ClockState, Value};
+use crate::controller::clock::{NS_PER_S, calendar_at, s_to_ns};
+use crate::controller::signals::{Change, SignalKind};
+use crate::controller::{MotionArg, MotionFailure, MotionRequest};
+use crate::pendant::{Answer, ReadRequest};
+
+/// Polls a `WaitUntil` makes without any pending signal change before it reports a deadlock
+/// (one hour of virtual time at the default poll rate).
+const MAX_IDLE_POLLS: u32 = 36_000;
+
+pub(crate) fn call(m: &mut Machine<'_, '_>, b: B, a: &[BArg]) -> R<Option<Value>> {
+    let num = |x: f64| Some(Value::Num(x as f32));
+    Ok(match b {
+        B::Abs => num(m_num(m, a, 0)?.abs()),
+        B::AbsDnum => Some(Value::Dnum(m_num(m, a, 0)?.abs())),
+        B::Round | B::Trunc => {
+            let x = m_num(m, a, 0)?;
+            let dec = opt_num(m, a, 1)?.unwrap_or(0.0);
+            if dec.fract() != 0.0 || !(0.0..=15.0).contains(&dec) {
+                return Err(m.rerr(
+                    "ERR_ARGVALERR",
+                    format!("\\Dec must be an integer 0 to 15, got {dec}"),
+                ));
+            }
+            let s = 10f64.powi(dec as i32);
+            num(if b == B::Round {
+                (x * s).round() / s
+            } else {
+                (x * s).trunc() / s
+            })
+        }
+        B::Sqrt => {
+            let x = m_num(m, a, 0)?;
+            if x < 0.0 {
+                return Err(m.rerr("ERR_ARGVALERR", format!("Sqrt of the negative number {x}")));
+            }
+            num(x.sqrt())
+        }
+        B::Exp => num(m_num(m, a, 0)?.exp()),
+        B::Pow => {
+            let (x, y) = (m_num(m, a, 0)?, m_num(m, a, 1)?);
+            let r = x.powf(y);
+            if !r.is_finite() {
+                return Err(m.rerr("ERR_ARGVALERR", format!("Pow({x}, {y}) has no real value")));
+            }
+            num(r)
+        }
+        B::Sin => num(m_num(m, a, 0)?.to_radians().sin()),
+        B::Cos => num(m_num(m, a, 0)?.to_radians().cos()),
+        B::Tan => num(m_num(m, a, 0)?.to_radians().tan()),
+        B::ASin | B::ACos => {
+            let x = m_num(m, a, 0)?;
+            if !(-1.0..=1.0).contains(&x) {
+                return Err(m.rerr(
+                    "ERR_ARGVALERR",
+                    format!("{:?} of {x} is outside -1 to 1", b),
+                ));
+            }
+            num(if b == B::ASin { x.asin() } else { x.acos() }.to_degrees())
+        }
+        B::ATan => num(m_num(m, a, 0)?.atan().to_degrees()),
+        B::ATan2 => num(m_num(m, a, 0)?.atan2(m_num(m, a, 1)?).to_degrees()),
+        B::Incr | B::Decr | B::Add | B::Clear => {
+            let p = place(m, a, 0)?;
+            let cur = m.get(&p).as_f64().unwrap_or(0.0);
+            let new = match b {
+                B::Incr => cur + 1.0,
+                B::Decr => cur - 1.0,
+                B::Add => cur + m_num(m, a, 1)?,
+                _ => 0.0,
+            };
+            let v = match m.get(&p) {
+                Value::Dnum(_) => Value::Dnum(new),
+                _ => Value::Num(new as f32),
+            };
+            m.store(&p, v);
+            None
+        }
+        B::Dim => {
+            let n = m_num(m, a, 1)?;
+            let Some(ex) = m.arg_ex(&a[0]) else {
+                return Ok(None);
+            };
+            let dims = if ex.is_place() {
+                let p = m.place(ex)?;
+                array_dims(m.get(&p))
+            } else {
+                let v = m.eval(ex)?;
+                array_dims(&v)
+            };
+            let Some((nd, d)) = dims else {
+                return Err(m.rerr("ERR_ARGVALERR", "Dim needs an array"));
+            };
+            if n.fract() != 0.0 || n < 1.0 || n > nd as f64 {
+                return Err(m.rerr(
+                    "ERR_OUTOFBND",
+                    format!("the array has {nd} dimensions, Dim asked for dimension {n}"),
+                ));
+            }
+            num(d[n as usize - 1] as f64)
+        }
+        B::StrLen => num(m_str(m, a, 0)?.chars().count() as f64),
+        B::StrPart => {
+            let s = m_str(m, a, 0)?;
+            let pos = int_arg(m, a, 1)?;
+            let len = int_arg(m, a, 2)?;
+            let chars: Vec<char> = s.chars().collect();
+            if pos < 1 || len < 0 || (pos - 1 + len) as usize > chars.len() {
+                return Err(m.rerr(
+                    "ERR_OUTOFBND",
+                    format!(
+                        "StrPart({pos}, {len}) is outside a string of {} characters",
+                        chars.len()
+                    ),
+                ));
+            }
+            let part: String = chars[(pos - 1) as usize..(pos - 1 + len) as usize]
+                .iter()
+                .collect();
+            Some(Value::str(&part))
+        }
+        B::StrFind | B::StrMatch | B::StrMemb => {
+            let s = m_str(m, a, 0)?;
+            let pos = int_arg(m, a, 1)?;
+            let set = m_str(m, a, 2)?;
+            let chars: Vec<char> = s.chars().collect();
+            if pos < 1 || pos as usize > chars.len() + 1 {
+                return Err(m.rerr(
+                    "ERR_OUTOFBND",
+                    format!(
+                        "character position {pos} is outside a string of {} characters",
+                        chars.len()
+                    ),
+                ));
+            }
+            let from = (pos - 1) as usize;
+            let set_chars: Vec<char> = set.chars().collect();
+            match b {
+                B::StrMemb => Some(Value::Bool(
+                    chars.get(from).is_some_and(|c| set_chars.contains(c)),
+                )),
+                B::StrFind => {
+                    let not_in = m.arg_given(&a[3]);
+                    let found = chars[from..]
+                        .iter()
+                        .position(|c| set_chars.contains(c) != not_in);
+                    num(found.map(|i| from + i + 1).unwrap_or(chars.len() + 1) as f64)
+                }
+                _ => {
+                    let found = (from..=chars.len().saturating_sub(set_chars.len()))
+                        .find(|&i| chars[i..].starts_with(&set_chars));
+                    num(found.map(|i| i + 1).unwrap_or(chars.len() + 1) as f64)
+                }
+            }
+        }
+        B::StrMap => {
+            let s = m_str(m, a, 0)?;
+            let from: Vec<char> = m_str(m, a, 1)?.chars().collect();
+            let to: Vec<char> = m_str(m, a, 2)?.chars().collect();
+            let out: String = s
+                .chars()
+                .map(|c| match from.iter().position(|f| *f == c) {
+                    Some(i) => to.get(i).copied().unwrap_or(c),
+                    None => c,
+                })
+                .collect();
+            Some(Value::str(&out))
+        }
+        B::StrToVal => {
+            let s = m_str(m, a, 0)?;
+            let p = place(m, a, 1)?;
+            let template = m.get(&p).clone();
+            match parse_value(s.trim(), &template) {
+                Some(v) => {
+                    m.store(&p, v);
+                    Some(Value::Bool(true))
+                }
+                None => Some(Value::Bool(false)),
+            }
+        }
+        B::ValToStr => {
+            let v = arg(m, a, 0)?.unwrap_or(Value::Unit);
+            let s = val_to_str(&v);
+            if s.chars().count() > 80 {
+                return Err(m.rerr(
+                    "ERR_STRTOOLNG",
+                    format!(
+                        "ValToStr result has {} characters; the limit is 80",
+                        s.chars().count()
+                    ),
+                ));
+            }
+            Some(Value::str(&s))
+        }
+        B::NumToStr | B::DnumToStr => {
+            let x = m_num(m, a, 0)?;
+            let dec = m_num(m, a, 1)?;
+            if dec.fract() != 0.0 || !(0.0..=15.0).contains(&dec) {
+                return Err(m.rerr(
+                    "ERR_ARGVALERR",
+                    format!("Dec must be an integer 0 to 15, got {dec}"),
+                ));
+            }
+            let s = if m.arg_given(&a[2]) {
+                value::format_exp(x, dec as usize)
+            } else {
+                value::format_fixed(x, dec as usize)
+            };
+            if s.chars().count() > 80 {
+                return Err(m.rerr("ERR_STRTOOLNG", "the number needs more than 80 characters"));
+            }
+            Some(Value::str(&s))
+        }
+        B::Offs => {
+            let mut rt = arg(m, a, 0)?.unwrap_or(Value::Unit);
+            let d = [m_num(m, a, 1)?, m_num(m, a, 2)?, m_num(m, a, 3)?];
+            if let Some(Value::Record(trans)) = rt.child_mut(0) {
+                for (f, dv) in trans.iter_mut().zip(d) {
+                    let x = f.as_f64().unwrap_or(0.0) + dv;
+                    *f = Value::Num(x as f32);
+                }
+            }
+            Some(rt)
+        }
+        B::RelTool => {
+            let mut rt = arg(m, a, 0)?.unwrap_or(Value::Unit);
+            let d = [m_num(m, a, 1)?, m_num(m, a, 2)?, m_num(m, a, 3)?];
+            let r = [
+                opt_num(m, a, 4)?.unwrap_or(0.0),
+                opt_num(m, a, 5)?.unwrap_or(0.0),
+                opt_num(m, a, 6)?.unwrap_or(0.0),
+            ];
+            let trans = rt.child(0).and_then(|v| v.num_fields::<3>());
+            let rot = rt.child(1).and_then(|v| v.num_fields::<4>());
+            let (Some(t), Some(q)) = (trans, rot) else {
+                return Err(m.type_bug("robtarget", &rt));
+            };
+            let Some((nt, nq)) = rp::rel_tool(t, q, d, r) else {
+                return Err(m.rerr(
+                    "ERR_ARGVALERR",
+                    "RelTool: the robtarget's orientation is not a valid quaternion",
+                ));
+            };
+            if let Some(v) = rt.child_mut(0) {
+                *v = Value::num_record(&nt);
+            }
+            if let Some(v) = rt.child_mut(1) {
+                *v = Value::num_record(&nq);
+            }
+            Some(rt)
+        }
+        B::OrientZYX => {
+            let q = rp::orient_zyx(m_num(m, a, 0)?, m_num(m, a, 1)?, m_num(m, a, 2)?);
+            Some(Value::num_record(&q))
+        }
+        B::EulerZYX => {
+            let q = rec4(m, a, 3)?;
+            let Some([z, y, x]) = rp::euler_zyx(q) else {
+                return Err(m.rerr(
+                    "ERR_ARGVALERR",
+                    "EulerZYX: the orientation is not a valid quaternion",
+                ));
+            };
+            let v = if m.arg_given(&a[0]) {
+                x
+            } else if m.arg_given(&a[1]) {
+                y
+            } else if m.arg_given(&a[2]) {
+                z
+            } else {
+                return Err(m.rerr("ERR_ARGVALERR", "EulerZYX needs one of \\X, \\Y or \\Z"));
+            };
+            num(v)
+        }
+        B::PoseMult | B::PoseInv => {
+            let p1 = pose_arg(m, a, 0)?;
+            let r = if b == B::PoseMult {
+                let p2 = pose_arg(m, a, 1)?;
+                rp::pose_mult(p1, p2)
+            } else {
+                rp::pose_inv(p1)
+            };
+            match r {
+                Some(p) => Some(pose_value(p)),
+                None => {
+                    return Err(m.rerr(
+                        "ERR_ARGVALERR",
+                        "the pose's orientation is not a valid quaternion",
+                    ));
+                }
+            }
+        }
+        B::PoseVect => {
+            let p = pose_arg(m, a, 0)?;
+            let v = rec3(m, a, 1)?;
+            match rp::pose_vect(p, v) {
+                Some(r) => Some(Value::num_record(&r)),
+                None => {
+                    return Err(m.rerr(
+                        "ERR_ARGVALERR",
+                        "the pose's orientation is not a valid quaternion",
+                    ));
+                }
+            }
+        }
+        B::NOrient => match rp::normalise(rec4(m, a, 0)?) {
+            Some(q) => Some(Value::num_record(&q)),
+            None => return Err(m.rerr("ERR_ARGVALERR", "NOrient of a zero quaternion")),
+        },
+        B::VectMagn => {
+            let v = rec3(m, a, 0)?;
+            num((v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt())
+        }
+        B::DotProd => {
+            let (u, v) = (rec3(m, a, 0)?, rec3(m, a, 1)?);
+            num(u[0] * v[0] + u[1] * v[1] + u[2] * v[2])
+        }
+        B::CDate => {
+            let c = calendar_at(m.ctl.clock.now_ns());
+            Some(Value::str(&format!(
+                "{:04}-{:02}-{:02}",
+                c.year, c.month, c.day
+            )))
+        }
+        B::CTime => {
+            let c = calendar_at(m.ctl.clock.now_ns());
+            Some(Value::str(&format!(
+                "{:02}:{:02}:{:02}",
+                c.hour, c.minute, c.second
+            )))
+        }
+        B::GetTime => {
+            let c = calendar_at(m.ctl.clock.now_ns());
+            let v = if m.arg_given(&a[0]) {
+                c.weekday
+            } else if m.arg_given(&a[1]) {
+                c.hour
+            } else if m.arg_given(&a[2]) {
+                c.minute
+            } else if m.arg_given(&a[3]) {
+                c.second
+            } else {
+                return Err(m.rerr(
+                    "ERR_ARGVALERR",
+                    "GetTime needs one of \\WDay, \\Hour, \\Min or \\Sec",
+                ));
+            };
+            num(v as f64)
+        }
+        B::RobOS => Some(Value::Bool(false)),
+        B::ClkReset | B::ClkStart | B::ClkStop => {
+            let p = place(m, a, 0)?;
+            let now = m.ctl.clock.now_ns();
+            let mut c = clock_of(m.get(&p));
+            match b {
+                B::ClkReset => c = ClockState::default(),
+                B::ClkStart if !c.running => {
+                    c.running = true;
+                    c.started_ns = now;
+                }
+                B::ClkStop if c.running => {
+                    c.accumulated_ns += now - c.started_ns;
+                    c.running = false;
+                }
+                _ => {}
+            }
+            m.store(&p, Value::Clock(Box::new(c)));
+            None
+        }
+        B::ClkRead => {
+            let p = place(m, a, 0)?;
+            let c = clock_of(m.get(&p));
+            let mut t = c.accumulated_ns;
+            if c.running {
+                t += m.ctl.clock.now_ns() - c.started_ns;
+            }
+            // 1 ms resolution, or 1 µs with \HighRes.
+            let unit = if m.arg_given(&a[1]) { 1_000 } else { 1_000_000 };
+            let s = (t / unit) as f64 * unit as f64 / NS_PER_S as f64;
+            if s > 4_294_967.0 {
+                return Err(m.rerr("ERR_OVERFLOW", "the clock ran longer than 4294967 s"));
+            }
+            num(s)
+        }
+        B::WaitTime => {
+            let t = m_num(m, a, 1)?;
+            if t < 0.0 || !t.is_finite() {
+                return Err(m.rerr("ERR_ARGVALERR", format!("WaitTime of {t} s")));
+            }
+            let until = m.ctl.clock.now_ns() + s_to_ns(t);
+            m.ctl.advance_to(until);
+            None
+        }
+        B::Stop => return Err(Unwind::Stop),
+        B::BookErrNo => {
+            let p = place(m, a, 0)?;
+            let no = m.booked;
+            m.booked += 1;
+            m.store(&p, Value::Num(no as f32));
+            None
+        }
+        B::TPWrite => {
+            let text = m_str(m, a, 0)?;
+            let mut line = text.to_string();
+            if let Some(v) = arg(m, a, 1)? {
+                line.push_str(&value::format_num(v.as_num().unwrap_or(0.0)));
+            } else if let Some(v) = arg(m, a, 2)? {
+                line.push_str(if v.as_bool() == Some(true) {
+                    "TRUE"
+                } else {
+                    "FALSE"
+                });
+            } else if let Some(v) = arg(m, a, 3)? {
+                line.push_str(&val_to_str(&v));
+            } else if let Some(v) = arg(m, a, 4)? {
+                line.push_str(&val_to_str(&v));
+            } else if let Some(v) = arg(m, a, 5)? {
+                line.push_str(&value::format_dnum(v.as_f64().unwrap_or(0.0)));
+            }
+            let r = m.pendant.write_line(&line);
+            pendant_result(m, r)?;
+            None
+        }
+        B::TPErase => {
+            let r = m.pendant.erase();
+            pendant_result(m, r)?;
+            None
+        }
+        B::TPReadNum | B::TPReadDnum | B::TPReadFK => tp_read(m, b, a)?,
+        B::Set | B::Reset => {
+            let s = signal(m, a, 0, &[SignalKind::Do])?;
+            m.ctl.signals.set(s, if b == B::Set { 1.0 } else { 0.0 });
+            None
+        }
+        B::SetDO => {
+            let s = signal(m, a, 2, &[SignalKind::Do])?;
+            let v = m_num(m, a, 3)?;
+            if v != 0.0 && v != 1.0 {
+                return Err(m.rerr(
+                    "ERR_ARGVALERR",
+                    format!("SetDO value must be 0 or 1, got {v}"),
+                ));
+            }
+            match opt_num(m, a, 0)? {
+                Some(d) if d > 0.0 => {
+                    let t_ns = m.ctl.clock.now_ns() + s_to_ns(d);
+                    m.ctl.signals.schedule(Change {
+                        t_ns,
+                        signal: s,
+                        value: v,
+                    });
+                }
+                _ => m.ctl.signals.set(s, v),
+            }
+            None
+        }
+        B::PulseDO => {
+            let s = signal(m, a, 2, &[SignalKind::Do])?;
+            let len = opt_num(m, a, 1)?.unwrap_or(0.2);
+            if !(0.001..=2000.0).contains(&len) {
+                return Err(m.rerr(
+                    "ERR_ARGVALERR",
+                    format!("PulseDO \\PLength must be 0.001 to 2000 s, got {len}"),
+                ));
+            }
+            let high = m.arg_given(&a[0]);
+            let was = m.ctl.signals.get(s).map(|x| x.value).unwrap_or(0.0);
+            // A positive pulse from 0 (or always with \High); a negative pulse when the output is 1.
+            let (during, after) = if high || was == 0.0 {
+                (1.0, 0.0)
+            } else {
+                (0.0, 1.0)
+            };
+            m.ctl.signals.set(s, during);
+            let t_ns = m.ctl.clock.now_ns() + s_to_ns(len);
+            m.ctl.signals.schedule(Change {
+                t_ns,
+                signal: s,
+                value: after,
+            });
+            None
+        }
+        B::SetGO => {
+            let s = signal(m, a, 0, &[SignalKind::Go])?;
+            let v = m_num(m, a, 1)?;
+            let bits = m.ctl.signals.get(s).map(|x| x.bits).unwrap_or(8);
+            let max = ((1u64 << bits) - 1) as f64;
+            if v.fract() != 0.0 || v < 0.0 || v > max {
+                return Err(m.rerr(
+                    "ERR_GO_LIM",
+                    format!("SetGO value {v} is outside 0 to {max}"),
+                ));
+            }
+            m.ctl.signals.set(s, v);
+            None
+        }
+        B::SetAO => {
+            let s = signal(m, a, 0, &[SignalKind::Ao])?;
+            let v = m_num(m, a, 1)?;
+            m.ctl.signals.set(s, v);
+            None
+        }
+        B::DOutput | B::DInput | B::GOutput | B::GInput | B::AOutput | B::AInput | B::TestDI => {
+            let kind = match b {
+                B::DOutput => SignalKind::Do,
+                B::DInput | B::TestDI => SignalKind::Di,
+                B::GOutput => SignalKind::Go,
+                B::GInput => SignalKind::Gi,
+                B::AOutput => SignalKind::Ao,
+                _ => SignalKind::Ai,
+            };
+            let s = signal(m, a, 0, &[kind])?;
+            let v = m.ctl.signals.get(s).map(|x| x.value).unwrap_or(0.0);
+            if b == B::TestDI {
+                Some(Value::Bool(v == 1.0))
+            } else {
+                num(v)
+            }
+        }
+        B::WaitDI | B::WaitDO => {
+            let kind = if b == B::WaitDI {
+                SignalKind::Di
+            } else {
+                SignalKind::Do
+            };
+            let s = signal(m, a, 0, &[kind])?;
+            let want = m_num(m, a, 1)?;
+            let max = opt_num(m, a, 2)?;
+            let deadline = max.map(|t| m.ctl.clock.now_ns() + s_to_ns(t));
+            loop {
+                let v = m.ctl.signals.get(s).map(|x| x.value).unwrap_or(0.0);
+                if v == want {
+                    set_flag(m, a, 3, false)?;
+                    return Ok(None);
+                }
+                let next = m.ctl.signals.next_change_where(s, |x| x == want);
+                match (next, deadline) {
+                    (Some(t), Some(d)) if t <= d => m.ctl.advance_to(t),
+                    (_, Some(d)) => {
+                        m.ctl.advance_to(d);
+                        return timeout(
+                            m,
+                            a,
+                            3,
+                            "ERR_WAIT_MAXTIME",
+                            "the signal did not reach the value within \\MaxTime",
+                        );
+                    }
+                    (Some(t), None) => m.ctl.advance_to(t),
+                    (None, None) => {
+                        let name = m
+                            .ctl
+                            .signals
+                            .get(s)
+                            .map(|x| x.name.clone())
+                            .unwrap_or_default();
+                        let message = format!(
+                            "{:?} {name} = {want} waits forever: no stimulus or scheduled change sets it (virtual time {:.3} s)",
+                            b,
+                            m.ctl.clock.now_s()
+                        );
+                        return Err(m.fatal(|location, stack| ExecError::Deadlock {
+                            message,
+                            location,
+                            stack,
+                        }));
+                    }
+                }
+            }
+        }
+        B::WaitUntil => {
+            let Some(cond) = m.arg_ex(&a[1]).cloned() else {
+                return Ok(None);
+            };
+            let max = opt_num(m, a, 2)?;
+            let poll = opt_num(m, a, 4)?.unwrap_or(0.1);
+            if poll <= 0.0 {
+                return Err(m.rerr(
+                    "ERR_ARGVALERR",
+                    format!("\\PollRate must be positive, got {poll}"),
+                ));
+            }
+            let start = m.ctl.clock.now_ns();
+            let mut idle = 0u32;
+            loop {
+                if m.eval_bool(&cond)? {
+                    set_flag(m, a, 3, false)?;
+                    return Ok(None);
+                }
+                let now = m.ctl.clock.now_ns();
+                if let Some(mt) = max
+                    && now - start >= s_to_ns(mt)
+                {
+                    return timeout(
+                        m,
+                        a,
+                        3,
+                        "ERR_WAIT_MAXTIME",
+                        "the condition did not become TRUE within \\MaxTime",
+                    );
+                }
+                if m.ctl.signals.next_change_ns().is_none() && max.is_none() {
+                    idle += 1;
+                    if idle > MAX_IDLE_POLLS {
+                        let message = format!(
+                            "WaitUntil waited {:.0} s of virtual time with no pending signal change; it would wait forever",
+                            (now - start) as f64 / NS_PER_S as f64
+                        );
+                        return Err(m.fatal(|location, stack| ExecError::Deadlock {
+                            message,
+                            location,
+                            stack,
+                        }));
+                    }
+                }
+                let mut next = now + s_to_ns(poll);
+                if let Some(mt) = max {
+                    next = next.min(start + s_to_ns(mt));
+                }
+                m.ctl.advance_to(next);
+            }
+        }
+        B::Motion(name) => return motion(m, name, a),
+    })
+}
+
+// ---- argument helpers -------------------------------------------------------------------
+
+fn arg(m: &mut Machine<'_, '_>, a: &[BArg], i: usize) -> R<Option<Value>> {
+    match a.get(i).and_then(|x| m.arg_ex(x)) {
+        Some(e) => Ok(Some(m.eval(e)?)),
+        None => Ok(None),
+    }
+}
+
+fn m_num(m: &mut Machine<'_, '_>, a: &[BArg], i: usize) -> R<f64> {
+    match a.get(i).and_then(|x| m.arg_ex(x)) {
+        Some(e) => m.eval_f64(e),
+        None => Ok(0.0),
+    }
+}
+
+fn opt_num(m: &mut Machine<'_, '_>, a: &[BArg], i: usize) -> R<Option<f64>> {
+    match a.get(i).and_then(|x| m.arg_ex(x)) {
+        Some(e) => Ok(Some(m.eval_f64(e)?)),
+        None => Ok(None),
+    }
+}
+
+fn int_arg(m: &mut Machine<'_, '_>, a: &[BArg], i: usize) -> R<i64> {
+    let x = m_num(m, a, i)?;
+    if x.fract() != 0.0 {
+        return Err(m.rerr("ERR_INT_NOTVAL", format!("{x} is not an integer")));
+    }
+    Ok(x as i64)
+}
+
+fn m_str(m: &mut Machine<'_, '_>, a: &[BArg], i: usize) -> R<std::sync::Arc<str>> {
+    match arg(m, a, i)? {
+        Some(Value::Str(s)) => Ok(s),
+        Some(other) => Err(m.type_bug("string", &other)),
+        None => Ok(std::sync::Arc::from("")),
+    }
+}
+
+fn place(m: &mut Machine<'_, '_>, a: &[BArg], i: usize) -> R<Place> {
+    match a.get(i).and_then(|x| m.arg_ex(x)) {
+        Some(e) => m.place(e),
+        None => Err(m.rerr("ERR_NOTPRES", "a variable argument is missing")),
+    }
+}
+
+fn rec3(m: &mut Machine<'_, '_>, a: &[BArg], i: usize) -> R<[f64; 3]> {
+    let v = arg(m, a, i)?.unwrap_or(Value::Unit);
+    v.num_fields::<3>().ok_or_else(|| m.type_bug("pos", &v))
+}
+
+fn rec4(m: &mut Machine<'_, '_>, a: &[BArg], i: usize) -> R<[f64; 4]> {
+    let v = arg(m, a, i)?.unwrap_or(Value::Unit);
+    v.num_fields::<4>().ok_or_else(|| m.type_bug("orient", &v))
+}
+
+fn pose_arg(m: &mut Machine<'_, '_>, a: &[BArg], i: usize) -> R<rp::PoseNums> {
+    let v = arg(m, a, i)?.unwrap_or(Value::Unit);
+    let t = v.child(0).and_then(|x| x.num_fields::<3>());
+    let q = v.child(1).and_then(|x| x.num_fields::<4>());
+    match (t, q) {
+        (Some(t), Some(q)) => Ok((t, q)),
+        _ => Err(m.type_bug("pose", &v)),
+    }
+}
+
+fn pose_value(p: rp::PoseNums) -> Value {
+    Value::Record(Box::new([Value::num_record(&p.0), Value::num_record(&p.1)]))
+}
+
+fn array_dims(v: &Value) -> Option<(u8, [u32; 3])> {
+    match v {
+        Value::Array(a) => Some((a.ndims, a.dims)),
+        _ => None,
+    }
+}
+
+fn clock_of(v: &Value) -> ClockState {
+    match v {
+        Value::Clock(c) => **c,
+        _ => ClockState::default(),
+    }
+}
+
+fn signal(m: &mut Machine<'_, '_>, a: &[BArg], i: usize, kinds: &[SignalKind]) -> R<u32> {
+    let v = arg(m, a, i)?;
+    let idx = match v {
+        Some(Value::Signal(s)) => s,
+        _ => u32::MAX,
+    };
+    match m.ctl.signals.get(idx) {
+        None => Err(m.rerr(
+            "ERR_NO_ALIASIO_DEF",
+            "the signal variable is not connected to a configured signal",
+        )),
+        Some(s) if !kinds.contains(&s.kind) => {
+            let msg = format!("signal {} is a {} signal", s.name, s.kind.as_str());
+            Err(m.rerr("ERR_ARGVALERR", msg))
+        }
+        Some(_) => Ok(idx),
+    }
+}
+
+/// Writes a bool flag argument (`\TimeFlag`) when it is given.
+fn set_flag(m: &mut Machine<'_, '_>, a: &[BArg], i: usize, value: bool) -> R<()> {
+    if let Some(e) = a.get(i).and_then(|x| m.arg_ex(x)) {
+        let p = m.place(e)?;
+        m.store(&p, Value::Bool(value));
+    }
+    Ok(())
+}
+
+/// A timed-out wait: sets `\TimeFlag` when given, else raises the error.
+fn timeout(
+    m: &mut Machine<'_, '_>,
+    a: &[BArg],
+    flag: usize,
+    errno: &str,
+    msg: &str,
+) -> R<Option<Value>> {
+    if a.get(flag).is_some_and(|x| m.arg_given(x)) {
+        set_flag(m, a, flag, true)?;
+        Ok(None)
+    } else {
+        Err(m.rerr(errno, msg))
+    }
+}
+
+fn pendant_result<T>(m: &Machine<'_, '_>, r: Result<T, crate::pendant::PendantError>) -> R<T> {
+    r.map_err(|source| {
+        m.fatal(|location, stack| ExecError::Pendant {
+            source,
+            location,
+            stack,
+        })
+    })
+}
+
+fn tp_read(m: &mut Machine<'_, '_>, b: B, a: &[BArg]) -> R<Option<Value>> {
+    let answer_place = place(m, a, 0)?;
+    let text = m_str(m, a, 1)?;
+    let (max_i, flag_i) = if b == B::TPReadFK { (7, 10) } else { (2, 5) };
+    let max = opt_num(m, a, max_i)?;
+    let mut keys: [std::sync::Arc<str>; 5] = Default::default();
+    if b == B::TPReadFK {
+        for (k, key) in keys.iter_mut().enumerate() {
+            *key = m_str(m, a, 2 + k)?;
+        }
+    }
+    let key_refs: [&str; 5] = [&keys[0], &keys[1], &keys[2], &keys[3], &keys[4]];
+    let request = if b == B::TPReadFK {
+        ReadRequest::FunctionKey {
+            text: &text,
+            keys: key_refs,
+        }
+    } else {
+        ReadRequest::Num { text: &text }
+    };
+    let answer = m.pendant.read(&request);
+    let answer = pendant_result(m, answer)?;
+    let what = format!("{:?} \"{text}\"", b);
+    let text_answer = match answer {
+        Answer::NoAnswer => {
+            let Some(mt) = max else {
+                let message = format!(
+                    "{what} has no \\MaxTime, so an operator who does not answer blocks it forever"
+                );
+                return Err(m.fatal(|location, stack| ExecError::Deadlock {
+                    message,
+                    location,
+                    stack,
+                }));
+            };
+            let until = m.ctl.clock.now_ns() + s_to_ns(mt);
+            m.ctl.advance_to(until);
+            if let Some(e) = a.get(flag_i).and_then(|x| m.arg_ex(x)) {
+                let p = m.place(e)?;
+                m.store(&p, Value::Num(errno_of("ERR_TP_MAXTIME") as f32));
+                return Ok(None);
+            }
+            return Err(m.rerr(
+                "ERR_TP_MAXTIME",
+                format!("no answer to {what} within {mt} s"),
+            ));
+        }
+        Answer::Text(t) => t,
+    };
+    let bad = |m: &Machine<'_, '_>, why: String| {
+        let message = format!("bad TP answer `{text_answer}` for {what}: {why}");
+        m.fatal(|location, stack| ExecError::Deadlock {
+            message,
+            location,
+            stack,
+        })
+    };
+    let x: f64 = match text_answer.trim().parse::<f64>() {
+        Ok(x) if x.is_finite() => x,
+        _ => return Err(bad(m, "not a number".into())),
+    };
+    let v = match b {
+        B::TPReadFK => {
+            if x.fract() != 0.0 || !(1.0..=5.0).contains(&x) {
+                return Err(bad(m, "function keys are numbered 1 to 5".into()));
+            }
+            if key_refs[x as usize - 1].is_empty() {
+                return Err(bad(m, format!("function key {x} has no label (stEmpty)")));
+            }
+            Value::Num(x as f32)
+        }
+        B::TPReadDnum => Value::Dnum(x),
+        _ => Value::Num(x as f32),
+    };
+    m.store(&answer_place, v);
+    if let Some(e) = a.get(flag_i).and_then(|x| m.arg_ex(x)) {
+        let p = m.place(e)?;
+        m.store(&p, Value::Num(0.0));
+    }
+    Ok(None)
+}
+
+fn motion(m: &mut Machine<'_, '_>, name: &'static str, a: &[BArg]) -> R<Option<Value>> {
+    let sig = builtins::lookup(name)
+        .ok_or_else(|| m.rerr("ERR_ARGVALERR", "unknown motion instruction"))?;
+    let mut args = Vec::new();
+    for (p, x) in sig.params.iter().zip(a) {
+        let Some(e) = m.arg_ex(x) else { continue };
+        let value = m.eval(e)?;
+        args.push(MotionArg {
+            name: p.optional.then(|| p.name.clone()),
+            value,
+        });
+    }
+    let location = m.cur_span;
+    let request = MotionRequest {
+        instruction: name,
+        args: &args,
+        location,
+    };
+    let ctl = &mut *m.ctl;
+    let r = if sig.ret.is_some() {
+        ctl.motion.function(&request, &mut ctl.clock).map(Some)
+    } else {
+        ctl.motion
+            .instruction(&request, &mut ctl.clock)
+            .map(|_| None)
+    };
+    match r {
+        Ok(v) => Ok(v),
+        Err(MotionFailure::Rapid {
+            errno_name,
+            message,
+        }) => Err(m.rerr(errno_name, message)),
+        Err(failure) => Err(m.fatal(|location, stack| ExecError::Motion {
+            failure,
+            location,
+            stack,
+        })),
+    }
+}
+
+// ---- conversions between values and text ------------------------------------------------
+
+/// `ValToStr` and the `\Pos`/`\Orient` forms of TPWrite: `[x,y,z]` with numbers as TPWrite shows them.
+pub fn val_to_str(v: &Value) -> String {
+    match v {
+        Value::Num(x) => value::format_num(*x),
+        Value::Dnum(x) => value::format_dnum(*x),
+        Value::Bool(b) => if *b { "TRUE" } else { "FALSE" }.to_string(),
+        Value::Str(s) => format!("\"{s}\""),
+        Value::Record(f) => {
+            let parts: Vec<String> = f.iter().map(val_to_str).collect();
+            format!("[{}]", parts.join(","))
+        }
+        Value::Array(a) => {
+            let parts: Vec<String> = a.elems.iter().map(val_to_str).collect();
+            format!("[{}]", parts.join(","))
+        }
+        Value::Signal(_) | Value::Clock(_) | Value::Unit => String::new(),
+    }
+}
+
+/// `StrToVal`: parses text in the shape of `template` (numbers, TRUE/FALSE, quoted strings, records).
+fn parse_value(s: &str, template: &Value) -> Option<Value> {
+    let mut p = TextParser {
+        s: s.as_bytes(),
+        i: 0,
+    };
+    let v = p.value(template)?;
+    p.ws();
+    (p.i == p.s.len()).then_some(v)
+}
+
+struct TextParser<'a> {
+    s: &'a [u8],
+    i: usize,
+}
+
+impl TextParser<'_> {
+    fn ws(&mut self) {
+        while self.i < self.s.len() && self.s[self.i].is_ascii_whitespace() {
+            self.i += 1;
+        }
+    }
+
+    fn value(&mut self, t: &Value) -> Option<Value> {
+        self.ws();
+        match t {
+            Value::Num(_) | Value::Dnum(_) => {
+                let start = self.i;
+                while self.i < self.s.len()
+                    && (self.s[self.i].is_ascii_digit() || b"+-.eE".contains(&self.s[self.i]))
+                {
+                    self.i += 1;
+                }
+                let x: f64 = std::str::from_utf8(&self.s[start..self.i])
+                    .ok()?
+                    .parse()
+                    .ok()?;
+                if !x.is_finite() {
+                    return None;
+                }
+                Some(if matches!(t, Value::Num(_)) {
+                    Value::Num(x as f32)
+                } else {
+                    Value::Dnum(x)
+                })
+            }
+            Value::Bool(_) => {
+                let rest = std::str::from_utf8(&self.s[self.i..]).ok()?;
+                for (word, b) in [("TRUE", true), ("FALSE", false)] {
+                    if rest.len() >= word.len() && rest[..word.len()].eq_ignore_ascii_case(word) {
+                        self.i += word.len();
+                        return Some(Value::Bool(b));
+                    }
+                }
+                None
+            }
+            Value::Str(_) => {
+                if self.s.get(self.i) != Some(&b'"') {
+                    return None;
+                }
+                let start = self.i + 1;
+                let end = start + self.s[start..].iter().position(|&c| c == b'"')?;
+                self.i = end + 1;
+                Some(Value::str(std::str::from_utf8(&self.s[start..end]).ok()?))
+            }
+            Value::Record(fields) => {
+                let mut out = Vec::with_capacity(fields.len());
+                self.expect(b'[')?;
+                for (k, f) in fields.iter().enumerate() {
+                    if k > 0 {
+                        self.expect(b',')?;
+                    }
+                    out.push(self.value(f)?);
+                }
+                self.expect(b']')?;
+                Some(Value::Record(out.into_boxed_slice()))
+            }
+            _ => None,
+        }
+    }
+
+    fn expect(&mut self, c: u8) -> Option<()> {
+        self.ws();
+        (self.s.get(self.i) == Some(&c)).then(|| self.i += 1)
+    }
+}

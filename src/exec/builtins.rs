@@ -1,0 +1,378 @@
+//! The built-in routines the interpreter implements, with their signatures written as RAPID
+//! declarations. `\` marks optional parameters, `|` separates alternatives, `VAR`/`INOUT` mark
+//! parameters the built-in writes to (the argument must be a variable), `anytype` accepts any type.
+
+use std::sync::OnceLock;
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum B {
+    // Arithmetic.
+    Abs,
+    AbsDnum,
+    Round,
+    Trunc,
+    Sqrt,
+    Exp,
+    Pow,
+    Sin,
+    Cos,
+    Tan,
+    ASin,
+    ACos,
+    ATan,
+    ATan2,
+    Incr,
+    Decr,
+    Add,
+    Clear,
+    // Arrays and parameters.
+    Dim,
+    // Strings.
+    StrLen,
+    StrPart,
+    StrFind,
+    StrMatch,
+    StrMemb,
+    StrMap,
+    StrToVal,
+    ValToStr,
+    NumToStr,
+    DnumToStr,
+    // Pose math.
+    Offs,
+    RelTool,
+    OrientZYX,
+    EulerZYX,
+    PoseMult,
+    PoseInv,
+    PoseVect,
+    NOrient,
+    VectMagn,
+    DotProd,
+    // Time and system.
+    CDate,
+    CTime,
+    GetTime,
+    RobOS,
+    ClkReset,
+    ClkStart,
+    ClkStop,
+    ClkRead,
+    WaitTime,
+    Stop,
+    BookErrNo,
+    // Teach pendant.
+    TPWrite,
+    TPErase,
+    TPReadNum,
+    TPReadDnum,
+    TPReadFK,
+    // I/O.
+    Set,
+    Reset,
+    SetDO,
+    PulseDO,
+    SetGO,
+    SetAO,
+    DOutput,
+    DInput,
+    GOutput,
+    GInput,
+    AOutput,
+    AInput,
+    TestDI,
+    WaitDI,
+    WaitDO,
+    WaitUntil,
+    /// A motion instruction or function, handed to the controller's motion port.
+    Motion(&'static str),
+}
+
+const TABLE: &[(B, &str)] = &[
+    (B::Abs, "num Abs(num Value)"),
+    (B::AbsDnum, "dnum AbsDnum(dnum Value)"),
+    (B::Round, "num Round(num Val, \\num Dec)"),
+    (B::Trunc, "num Trunc(num Val, \\num Dec)"),
+    (B::Sqrt, "num Sqrt(num Value)"),
+    (B::Exp, "num Exp(num Exponent)"),
+    (B::Pow, "num Pow(num Base, num Exponent)"),
+    (B::Sin, "num Sin(num Angle)"),
+    (B::Cos, "num Cos(num Angle)"),
+    (B::Tan, "num Tan(num Angle)"),
+    (B::ASin, "num ASin(num Value)"),
+    (B::ACos, "num ACos(num Value)"),
+    (B::ATan, "num ATan(num Value)"),
+    (B::ATan2, "num ATan2(num Y, num X)"),
+    (B::Incr, "PROC Incr(INOUT num Name)"),
+    (B::Decr, "PROC Decr(INOUT num Name)"),
+    (B::Add, "PROC Add(INOUT num Name, num AddValue)"),
+    (B::Clear, "PROC Clear(INOUT num Name)"),
+    (B::Dim, "num Dim(anytype ArrPar, num DimNo)"),
+    (B::StrLen, "num StrLen(string Str)"),
+    (B::StrPart, "string StrPart(string Str, num ChPos, num Len)"),
+    (
+        B::StrFind,
+        "num StrFind(string Str, num ChPos, string Set, \\switch NotInSet)",
+    ),
+    (
+        B::StrMatch,
+        "num StrMatch(string Str, num ChPos, string Pattern)",
+    ),
+    (
+        B::StrMemb,
+        "bool StrMemb(string Str, num ChPos, string Set)",
+    ),
+    (
+        B::StrMap,
+        "string StrMap(string Str, string FromMap, string ToMap)",
+    ),
+    (B::StrToVal, "bool StrToVal(string Str, INOUT anytype Val)"),
+    (B::ValToStr, "string ValToStr(anytype Val)"),
+    (
+        B::NumToStr,
+        "string NumToStr(num Val, num Dec, \\switch Exp)",
+    ),
+    (
+        B::DnumToStr,
+        "string DnumToStr(dnum Val, num Dec, \\switch Exp)",
+    ),
+    (
+        B::Offs,
+        "robtarget Offs(robtarget Point, num XOffset, num YOffset, num ZOffset)",
+    ),
+    (
+        B::RelTool,
+        "robtarget RelTool(robtarget Point, num Dx, num Dy, num Dz, \\num Rx, \\num Ry, \\num Rz)",
+    ),
+    (
+        B::OrientZYX,
+        "orient OrientZYX(num ZAngle, num YAngle, num XAngle)",
+    ),
+    (
+        B::EulerZYX,
+        "num EulerZYX(\\switch X | \\switch Y | \\switch Z, orient Rotation)",
+    ),
+    (B::PoseMult, "pose PoseMult(pose Pose1, pose Pose2)"),
+    (B::PoseInv, "pose PoseInv(pose Pose)"),
+    (B::PoseVect, "pos PoseVect(pose Pose, pos Pos)"),
+    (B::NOrient, "orient NOrient(orient Rotation)"),
+    (B::VectMagn, "num VectMagn(pos Vector)"),
+    (B::DotProd, "num DotProd(pos Vector1, pos Vector2)"),
+    (B::CDate, "string CDate()"),
+    (B::CTime, "string CTime()"),
+    (
+        B::GetTime,
+        "num GetTime(\\switch WDay | \\switch Hour | \\switch Min | \\switch Sec)",
+    ),
+    (B::RobOS, "bool RobOS()"),
+    (B::ClkReset, "PROC ClkReset(VAR clock Clock)"),
+    (B::ClkStart, "PROC ClkStart(VAR clock Clock)"),
+    (B::ClkStop, "PROC ClkStop(VAR clock Clock)"),
+    (B::ClkRead, "num ClkRead(VAR clock Clock, \\switch HighRes)"),
+    (B::WaitTime, "PROC WaitTime(\\switch InPos, num Time)"),
+    (
+        B::Stop,
+        "PROC Stop(\\switch NoRegain | \\switch AllMoveTasks)",
+    ),
+    (B::BookErrNo, "PROC BookErrNo(VAR errnum ErrorName)"),
+    (
+        B::TPWrite,
+        "PROC TPWrite(string String, \\num Num | \\bool Bool | \\pos Pos | \\orient Orient | \\dnum Dnum)",
+    ),
+    (B::TPErase, "PROC TPErase()"),
+    (
+        B::TPReadNum,
+        "PROC TPReadNum(INOUT num TPAnswer, string TPText, \\num MaxTime, \\signaldi DIBreak, \\signaldo DOBreak, \\INOUT errnum BreakFlag)",
+    ),
+    (
+        B::TPReadDnum,
+        "PROC TPReadDnum(INOUT dnum TPAnswer, string TPText, \\num MaxTime, \\signaldi DIBreak, \\signaldo DOBreak, \\INOUT errnum BreakFlag)",
+    ),
+    (
+        B::TPReadFK,
+        "PROC TPReadFK(INOUT num TPAnswer, string TPText, string TPFK1, string TPFK2, string TPFK3, string TPFK4, string TPFK5, \\num MaxTime, \\signaldi DIBreak, \\signaldo DOBreak, \\INOUT errnum BreakFlag)",
+    ),
+    (B::Set, "PROC Set(signaldo Signal)"),
+    (B::Reset, "PROC Reset(signaldo Signal)"),
+    (
+        B::SetDO,
+        "PROC SetDO(\\num SDelay | \\switch Sync, signaldo Signal, num Value)",
+    ),
+    (
+        B::PulseDO,
+        "PROC PulseDO(\\switch High, \\num PLength, signaldo Signal)",
+    ),
+    (B::SetGO, "PROC SetGO(signalgo Signal, num Value)"),
+    (B::SetAO, "PROC SetAO(signalao Signal, num Value)"),
+    (B::DOutput, "num DOutput(signaldo Signal)"),
+    (B::DInput, "num DInput(signaldi Signal)"),
+    (B::GOutput, "num GOutput(signalgo Signal)"),
+    (B::GInput, "num GInput(signalgi Signal)"),
+    (B::AOutput, "num AOutput(signalao Signal)"),
+    (B::AInput, "num AInput(signalai Signal)"),
+    (B::TestDI, "bool TestDI(signaldi Signal)"),
+    (
+        B::WaitDI,
+        "PROC WaitDI(signaldi Signal, num Value, \\num MaxTime, \\INOUT bool TimeFlag)",
+    ),
+    (
+        B::WaitDO,
+        "PROC WaitDO(signaldo Signal, num Value, \\num MaxTime, \\INOUT bool TimeFlag)",
+    ),
+    (
+        B::WaitUntil,
+        "PROC WaitUntil(\\switch InPos, bool Cond, \\num MaxTime, \\INOUT bool TimeFlag, \\num PollRate)",
+    ),
+    // Motion: evaluated here, carried out by the controller's motion port (issue 6).
+    (
+        B::Motion("MoveAbsJ"),
+        "PROC MoveAbsJ(\\switch Conc, jointtarget ToJointPos, \\num ID, \\switch NoEOffs, speeddata Speed, \\num V | \\num T, zonedata Zone, \\num Z, \\anytype Inpos, tooldata Tool, \\wobjdata WObj, \\loaddata TLoad)",
+    ),
+    (
+        B::Motion("MoveJ"),
+        "PROC MoveJ(\\switch Conc, robtarget ToPoint, \\num ID, speeddata Speed, \\num V | \\num T, zonedata Zone, \\num Z, \\anytype Inpos, tooldata Tool, \\wobjdata WObj, \\loaddata TLoad)",
+    ),
+    (
+        B::Motion("MoveL"),
+        "PROC MoveL(\\switch Conc, robtarget ToPoint, \\num ID, speeddata Speed, \\num V | \\num T, zonedata Zone, \\num Z, \\anytype Inpos, tooldata Tool, \\wobjdata WObj, \\switch Corr, \\loaddata TLoad)",
+    ),
+    (
+        B::Motion("MoveC"),
+        "PROC MoveC(\\switch Conc, robtarget CirPoint, robtarget ToPoint, \\num ID, speeddata Speed, \\num V | \\num T, zonedata Zone, \\num Z, \\anytype Inpos, tooldata Tool, \\wobjdata WObj, \\switch Corr, \\loaddata TLoad)",
+    ),
+    (B::Motion("VelSet"), "PROC VelSet(num Override, num Max)"),
+    (
+        B::Motion("AccSet"),
+        "PROC AccSet(num Acc, num Ramp, \\num FinePointRamp)",
+    ),
+    (B::Motion("ConfJ"), "PROC ConfJ(\\switch On | \\switch Off)"),
+    (B::Motion("ConfL"), "PROC ConfL(\\switch On | \\switch Off)"),
+    (
+        B::Motion("SingArea"),
+        "PROC SingArea(\\switch Wrist | \\switch LockAxis4 | \\switch Off)",
+    ),
+    (
+        B::Motion("StopMove"),
+        "PROC StopMove(\\switch Quick | \\switch SoftBrake)",
+    ),
+    (B::Motion("StartMove"), "PROC StartMove()"),
+    (B::Motion("ClearPath"), "PROC ClearPath()"),
+    (
+        B::Motion("WaitRob"),
+        "PROC WaitRob(\\switch InPos | \\switch ZeroSpeed)",
+    ),
+    (
+        B::Motion("CRobT"),
+        "robtarget CRobT(\\tooldata Tool, \\wobjdata WObj)",
+    ),
+    (B::Motion("CJointT"), "jointtarget CJointT()"),
+    (
+        B::Motion("CPos"),
+        "pos CPos(\\tooldata Tool, \\wobjdata WObj)",
+    ),
+    (
+        B::Motion("CalcJointT"),
+        "jointtarget CalcJointT(robtarget Rob_target, tooldata Tool, \\wobjdata WObj)",
+    ),
+    (
+        B::Motion("CalcRobT"),
+        "robtarget CalcRobT(jointtarget Joint_target, tooldata Tool, \\wobjdata WObj)",
+    ),
+];
+
+#[derive(Debug, Clone)]
+pub struct BParam {
+    pub name: String,
+    pub optional: bool,
+    /// The built-in writes through this parameter.
+    pub by_ref: bool,
+    /// Type name as written (`num`, `anytype`, `pos`, …).
+    pub ty: String,
+    pub group: u32,
+}
+
+#[derive(Debug, Clone)]
+pub struct BuiltinSig {
+    pub id: B,
+    pub name: String,
+    /// Return type name; `None` for procedures.
+    pub ret: Option<String>,
+    pub params: Vec<BParam>,
+}
+
+/// Parses one signature line of [`TABLE`]; the table is fixed, so a malformed line is a bug
+/// caught by the unit test below.
+fn parse_sig(id: B, text: &str) -> Option<BuiltinSig> {
+    let (head, rest) = text.split_once('(')?;
+    let params_text = rest.strip_suffix(')')?;
+    let mut head = head.split_whitespace();
+    let ret = head.next()?;
+    let name = head.next()?.to_string();
+    let ret = (ret != "PROC").then(|| ret.to_string());
+    let mut params = Vec::new();
+    for (group, g) in params_text
+        .split(',')
+        .filter(|s| !s.trim().is_empty())
+        .enumerate()
+    {
+        for alt in g.split('|') {
+            let alt = alt.trim();
+            let (optional, alt) = match alt.strip_prefix('\\') {
+                Some(a) => (true, a),
+                None => (false, alt),
+            };
+            let words: Vec<&str> = alt.split_whitespace().collect();
+            let (by_ref, ty, pname) = match words.as_slice() {
+                [m, t, n] if *m == "VAR" || *m == "INOUT" => (true, *t, *n),
+                [t, n] => (false, *t, *n),
+                _ => return None,
+            };
+            params.push(BParam {
+                name: pname.to_string(),
+                optional,
+                by_ref,
+                ty: ty.to_string(),
+                group: group as u32,
+            });
+        }
+    }
+    Some(BuiltinSig {
+        id,
+        name,
+        ret,
+        params,
+    })
+}
+
+/// Every built-in signature, parsed once.
+pub fn signatures() -> &'static [BuiltinSig] {
+    static SIGS: OnceLock<Vec<BuiltinSig>> = OnceLock::new();
+    SIGS.get_or_init(|| {
+        TABLE
+            .iter()
+            .filter_map(|(id, text)| parse_sig(*id, text))
+            .collect()
+    })
+}
+
+/// A built-in by name (case-insensitive).
+pub fn lookup(name: &str) -> Option<&'static BuiltinSig> {
+    signatures()
+        .iter()
+        .find(|s| s.name.eq_ignore_ascii_case(name))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_signature_parses() {
+        assert_eq!(signatures().len(), TABLE.len());
+        let tp = lookup("tpwrite").unwrap();
+        assert_eq!(tp.params.len(), 6);
+        assert!(tp.params[1..].iter().all(|p| p.optional && p.group == 1));
+        let r = lookup("TPReadNum").unwrap();
+        assert!(r.params[0].by_ref && !r.params[0].optional);
+    }
+}

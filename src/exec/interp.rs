@@ -1,0 +1,1136 @@
+//! The evaluator: a tree walker over the lowered program with an explicit storage stack.
+//!
+//! Storage is one vector of values: module data first, then one window of slots per active
+//! routine call. VAR/INOUT/PERS parameters are [`Place`]s (a slot and a path of field and element
+//! indices) kept on a separate reference stack, so no call allocates once the stacks have grown.
+//!
+//! Errors unwind as [`Unwind`]: a fresh RAPID error is offered to the current routine's ERROR
+//! handler at the statement that raised it (so RETRY re-runs that statement and TRYNEXT continues
+//! after it); an error the handler does not resolve propagates and becomes a fresh error at the
+//! caller's call statement.
+
+use super::builtins::B;
+use super::error::{ExecError, StackEntry, errno_of};
+use super::ir::*;
+use super::value::{Array, Value};
+use crate::controller::Controller;
+use crate::pendant::Pendant;
+use crate::rapid::ast::Span;
+
+/// The controller's default for the number of RETRY attempts of one error (system parameter
+/// "No Of Retry"); one more RETRY raises ERR_EXCRTYMAX in the caller.
+pub const MAX_RETRIES: u32 = 4;
+
+/// Deepest nesting of field and element selections a reference can hold.
+const MAX_PATH: usize = 7;
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Place {
+    pub slot: u32,
+    pub len: u8,
+    pub path: [u32; MAX_PATH],
+}
+
+impl Place {
+    const ABSENT: Place = Place {
+        slot: u32::MAX,
+        len: 0,
+        path: [0; MAX_PATH],
+    };
+
+    fn root(slot: u32) -> Place {
+        Place {
+            slot,
+            len: 0,
+            path: [0; MAX_PATH],
+        }
+    }
+}
+
+#[derive(Debug)]
+pub struct RErr {
+    pub errno: i32,
+    pub message: String,
+    pub span: Span,
+    pub stack: Vec<StackEntry>,
+}
+
+pub enum Unwind {
+    /// A RAPID error not yet offered to the current routine's handler.
+    Error(Box<RErr>),
+    /// A RAPID error leaving the current routine.
+    Prop(Box<RErr>),
+    Fatal(Box<ExecError>),
+    Exit,
+    Stop,
+}
+
+pub type R<T> = Result<T, Unwind>;
+
+pub enum Flow {
+    Normal,
+    Return(Option<Value>),
+    Goto(u32),
+    Retry,
+    TryNext,
+}
+
+struct Frame {
+    routine: u32,
+    base: u32,
+    ref_base: u32,
+    present: u64,
+    call_span: Span,
+    in_handler: bool,
+    retries: u32,
+    error: Option<Box<RErr>>,
+}
+
+/// How a run ended when it did not fail.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum End {
+    /// `main` returned.
+    Normal,
+    /// `EXIT` was executed.
+    Exit,
+    /// `Stop` was executed.
+    Stop,
+}
+
+pub struct Machine<'p, 'c> {
+    pub(crate) prog: &'p Program,
+    pub(crate) mem: Vec<Value>,
+    refs: Vec<Place>,
+    frames: Vec<Frame>,
+    base: usize,
+    ref_base: usize,
+    pub(crate) ctl: &'c mut Controller,
+    pub(crate) pendant: &'c mut dyn Pendant,
+    pub executed: u64,
+    budget: u64,
+    max_depth: usize,
+    pub(crate) cur_span: Span,
+    pub(crate) booked: i32,
+    retries: u32,
+}
+
+impl<'p, 'c> Machine<'p, 'c> {
+    pub fn new(
+        prog: &'p Program,
+        ctl: &'c mut Controller,
+        pendant: &'c mut dyn Pendant,
+        budget: u64,
+        max_depth: usize,
+    ) -> Self {
+        Machine {
+            prog,
+            mem: prog.global_init.clone(),
+            refs: Vec::new(),
+            frames: Vec::new(),
+            base: 0,
+            ref_base: 0,
+            ctl,
+            pendant,
+            executed: 0,
+            budget,
+            max_depth,
+            cur_span: Span::default(),
+            booked: super::error::FIRST_BOOKED_ERRNO,
+            retries: 0,
+        }
+    }
+
+    /// Initialises module data in declaration order, then runs the entry procedure.
+    pub fn run(&mut self, entry: &str) -> Result<End, ExecError> {
+        let prog = self.prog;
+        let Some(rid) = prog.find_routine(entry) else {
+            return Err(ExecError::NoEntry {
+                name: entry.to_string(),
+            });
+        };
+        if !matches!(prog.routines[rid as usize].kind, RoutineKindIr::Proc) {
+            return Err(ExecError::NoEntry {
+                name: entry.to_string(),
+            });
+        }
+        let result = (|| -> R<()> {
+            for (slot, g) in prog.globals.iter().enumerate() {
+                if let Some(init) = &g.init {
+                    self.cur_span = g.span;
+                    let v = self.eval(init)?;
+                    self.mem[slot] = v;
+                }
+            }
+            self.call_user(rid, &[], Span::default())?;
+            Ok(())
+        })();
+        match result {
+            Ok(()) => Ok(End::Normal),
+            Err(Unwind::Exit) => Ok(End::Exit),
+            Err(Unwind::Stop) => Ok(End::Stop),
+            Err(Unwind::Error(e)) | Err(Unwind::Prop(e)) => Err(ExecError::Unhandled {
+                errno: e.errno,
+                message: e.message,
+                location: e.span,
+                stack: e.stack,
+            }),
+            Err(Unwind::Fatal(f)) => Err(*f),
+        }
+    }
+
+    // ---- errors -------------------------------------------------------------------------
+
+    pub(crate) fn stack(&self) -> Vec<StackEntry> {
+        let mut out = Vec::with_capacity(self.frames.len());
+        let mut span = self.cur_span;
+        for f in self.frames.iter().rev() {
+            out.push(StackEntry {
+                routine: self.prog.routines[f.routine as usize].name.clone(),
+                span,
+            });
+            span = f.call_span;
+        }
+        out
+    }
+
+    /// A fresh RAPID error raised at the current statement.
+    pub(crate) fn rerr(&self, errno_name: &str, message: impl Into<String>) -> Unwind {
+        self.rerr_no(errno_of(errno_name), message)
+    }
+
+    pub(crate) fn rerr_no(&self, errno: i32, message: impl Into<String>) -> Unwind {
+        Unwind::Error(Box::new(RErr {
+            errno,
+            message: message.into(),
+            span: self.cur_span,
+            stack: self.stack(),
+        }))
+    }
+
+    pub(crate) fn fatal(&self, make: impl FnOnce(Span, Vec<StackEntry>) -> ExecError) -> Unwind {
+        Unwind::Fatal(Box::new(make(self.cur_span, self.stack())))
+    }
+
+    fn tick(&mut self) -> R<()> {
+        self.executed += 1;
+        if self.executed > self.budget {
+            let limit = self.budget;
+            return Err(self.fatal(|location, stack| ExecError::Budget {
+                limit,
+                location,
+                stack,
+            }));
+        }
+        Ok(())
+    }
+
+    pub(crate) fn present_bit(&self, param: u32) -> bool {
+        match self.frames.last() {
+            Some(f) if param < 64 => f.present & (1u64 << param) != 0,
+            _ => false,
+        }
+    }
+
+    // ---- storage ------------------------------------------------------------------------
+
+    pub(crate) fn place(&mut self, ex: &Ex) -> R<Place> {
+        match ex {
+            Ex::Local(i) => Ok(Place::root(self.base as u32 + i)),
+            Ex::OptLocal { slot, param } => {
+                if !self.present_bit(*param) {
+                    return Err(self.not_present(*param));
+                }
+                Ok(Place::root(self.base as u32 + slot))
+            }
+            Ex::Global(g) => Ok(Place::root(*g)),
+            Ex::RefParam(k) => {
+                let p = self.refs[self.ref_base + *k as usize];
+                if p.slot == u32::MAX {
+                    let param = self.param_of_ref(*k);
+                    return Err(self.not_present(param));
+                }
+                Ok(p)
+            }
+            Ex::Field(b, i) => {
+                let p = self.place(b)?;
+                self.extend(p, *i)
+            }
+            Ex::Index(b, idx) => {
+                let mut ix = [0i64; 3];
+                for (k, e) in idx.iter().enumerate() {
+                    ix[k] = self.index_value(e)?;
+                }
+                let p = self.place(b)?;
+                let flat = match self.get(&p) {
+                    Value::Array(a) => a
+                        .flat_index(&ix[..idx.len()])
+                        .ok_or_else(|| bounds_message(a, &ix[..idx.len()])),
+                    _ => Err("indexing a value that is not an array".to_string()),
+                };
+                match flat {
+                    Ok(f) => self.extend(p, f as u32),
+                    Err(msg) => Err(self.rerr("ERR_OUTOFBND", msg)),
+                }
+            }
+            _ => Err(self.fatal(|location, stack| ExecError::Deadlock {
+                message: "internal error: expression is not a variable".into(),
+                location,
+                stack,
+            })),
+        }
+    }
+
+    fn extend(&self, mut p: Place, i: u32) -> R<Place> {
+        if p.len as usize >= MAX_PATH {
+            return Err(self.rerr(
+                "ERR_ARGVALERR",
+                "data nested more than 7 levels deep is not supported",
+            ));
+        }
+        p.path[p.len as usize] = i;
+        p.len += 1;
+        Ok(p)
+    }
+
+    fn param_of_ref(&self, k: u32) -> u32 {
+        let r = &self.prog.routines[self.frames.last().map(|f| f.routine).unwrap_or(0) as usize];
+        r.params
+            .iter()
+            .position(|p| p.by_ref && p.index == k)
+            .unwrap_or(0) as u32
+    }
+
+    fn not_present(&self, param: u32) -> Unwind {
+        let name = self
+            .frames
+            .last()
+            .and_then(|f| {
+                self.prog.routines[f.routine as usize]
+                    .params
+                    .get(param as usize)
+            })
+            .map(|p| p.name.clone())
+            .unwrap_or_default();
+        self.rerr(
+            "ERR_NOTPRES",
+            format!("optional parameter `{name}` is used but its argument was not given"),
+        )
+    }
+
+    pub(crate) fn get(&self, p: &Place) -> &Value {
+        let mut v = &self.mem[p.slot as usize];
+        for &i in &p.path[..p.len as usize] {
+            // Paths are built against the current value's shape, so the child exists.
+            v = v.child(i as usize).unwrap_or(v);
+        }
+        v
+    }
+
+    pub(crate) fn get_mut(&mut self, p: &Place) -> &mut Value {
+        let mut v = &mut self.mem[p.slot as usize];
+        for &i in &p.path[..p.len as usize] {
+            if v.child(i as usize).is_none() {
+                break;
+            }
+            v = v.child_mut(i as usize).expect("checked above");
+        }
+        v
+    }
+
+    /// Stores into a place, keeping the string length limit.
+    pub(crate) fn store(&mut self, p: &Place, v: Value) {
+        *self.get_mut(p) = v;
+    }
+
+    fn index_value(&mut self, e: &Ex) -> R<i64> {
+        let x = self.eval_num(e)?;
+        if x.fract() != 0.0 {
+            return Err(self.rerr(
+                "ERR_INT_NOTVAL",
+                format!("array index {x} is not an integer"),
+            ));
+        }
+        Ok(x as i64)
+    }
+
+    // ---- expressions --------------------------------------------------------------------
+
+    pub(crate) fn eval_num(&mut self, e: &Ex) -> R<f32> {
+        match self.eval(e)? {
+            Value::Num(x) => Ok(x),
+            Value::Dnum(x) => Ok(x as f32),
+            other => Err(self.type_bug("num", &other)),
+        }
+    }
+
+    pub(crate) fn eval_f64(&mut self, e: &Ex) -> R<f64> {
+        match self.eval(e)? {
+            Value::Num(x) => Ok(x as f64),
+            Value::Dnum(x) => Ok(x),
+            other => Err(self.type_bug("num", &other)),
+        }
+    }
+
+    pub(crate) fn eval_bool(&mut self, e: &Ex) -> R<bool> {
+        match self.eval(e)? {
+            Value::Bool(b) => Ok(b),
+            other => Err(self.type_bug("bool", &other)),
+        }
+    }
+
+    pub(crate) fn type_bug(&self, want: &str, got: &Value) -> Unwind {
+        let msg = format!("internal type error: expected {want}, found {got:?}");
+        self.fatal(|location, stack| ExecError::Deadlock {
+            message: msg,
+            location,
+            stack,
+        })
+    }
+
+    pub(crate) fn eval(&mut self, ex: &Ex) -> R<Value> {
+        match ex {
+            Ex::Lit(v) => Ok(v.clone()),
+            Ex::Local(i) => Ok(self.mem[self.base + *i as usize].clone()),
+            Ex::Global(g) => Ok(self.mem[*g as usize].clone()),
+            Ex::OptLocal { .. } | Ex::RefParam(_) => {
+                let p = self.place(ex)?;
+                Ok(self.get(&p).clone())
+            }
+            Ex::Field(b, i) => {
+                if ex.is_place() {
+                    let p = self.place(ex)?;
+                    return Ok(self.get(&p).clone());
+                }
+                let v = self.eval(b)?;
+                match v {
+                    Value::Record(mut f) if (*i as usize) < f.len() => {
+                        Ok(std::mem::replace(&mut f[*i as usize], Value::Unit))
+                    }
+                    other => Err(self.type_bug("record", &other)),
+                }
+            }
+            Ex::Index(b, idx) => {
+                if ex.is_place() {
+                    let p = self.place(ex)?;
+                    return Ok(self.get(&p).clone());
+                }
+                let mut ix = [0i64; 3];
+                for (k, e) in idx.iter().enumerate() {
+                    ix[k] = self.index_value(e)?;
+                }
+                let v = self.eval(b)?;
+                match v {
+                    Value::Array(mut a) => match a.flat_index(&ix[..idx.len()]) {
+                        Some(f) => Ok(std::mem::replace(&mut a.elems[f], Value::Unit)),
+                        None => {
+                            Err(self.rerr("ERR_OUTOFBND", bounds_message(&a, &ix[..idx.len()])))
+                        }
+                    },
+                    other => Err(self.type_bug("array", &other)),
+                }
+            }
+            Ex::Unary(op, x) => {
+                let v = self.eval(x)?;
+                match (op, v) {
+                    (UnOp::NumNeg, Value::Num(a)) => Ok(Value::Num(-a)),
+                    (UnOp::DnumNeg, Value::Dnum(a)) => Ok(Value::Dnum(-a)),
+                    (UnOp::Not, Value::Bool(b)) => Ok(Value::Bool(!b)),
+                    (UnOp::PosNeg, v) => {
+                        let [x, y, z] = v.num_fields::<3>().unwrap_or_default();
+                        Ok(Value::num_record(&[-x, -y, -z]))
+                    }
+                    (_, other) => Err(self.type_bug("operand", &other)),
+                }
+            }
+            Ex::Bin(op, l, r) => self.binary(*op, l, r),
+            Ex::Call(rid, bounds) => match self.call_user(*rid, bounds, self.cur_span)? {
+                Some(v) => Ok(v),
+                None => Ok(Value::Unit),
+            },
+            Ex::Builtin(b, args) => Ok(self.builtin(*b, args)?.unwrap_or(Value::Unit)),
+            Ex::Agg(dims, nd, items) => {
+                let mut vals = Vec::with_capacity(items.len());
+                for it in items.iter() {
+                    vals.push(self.eval(it)?);
+                }
+                match dims {
+                    None => Ok(Value::Record(vals.into_boxed_slice())),
+                    Some(d) => {
+                        // Nested aggregates of multi-dimensional arrays are flattened row by row.
+                        let elems = if *nd > 1 {
+                            vals.into_iter()
+                                .flat_map(|v| match v {
+                                    Value::Array(a) => a.elems,
+                                    other => vec![other],
+                                })
+                                .collect()
+                        } else {
+                            vals
+                        };
+                        Ok(Value::Array(Box::new(Array {
+                            dims: *d,
+                            ndims: *nd,
+                            elems,
+                        })))
+                    }
+                }
+            }
+            Ex::Present(p) => Ok(Value::Bool(self.present_bit(*p))),
+            Ex::ToDnum(x) => Ok(Value::Dnum(self.eval_f64(x)?)),
+            Ex::ToNum(x) => {
+                let v = self.eval_f64(x)?;
+                self.check_num(v as f32).map(Value::Num)
+            }
+        }
+    }
+
+    fn check_num(&self, x: f32) -> R<f32> {
+        if x.is_finite() {
+            Ok(x)
+        } else {
+            Err(self.rerr(
+                "ERR_NUM_LIMIT",
+                format!("the result {x} is outside the range of num"),
+            ))
+        }
+    }
+
+    fn check_dnum(&self, x: f64) -> R<f64> {
+        if x.is_finite() {
+            Ok(x)
+        } else {
+            Err(self.rerr(
+                "ERR_NUM_LIMIT",
+                format!("the result {x} is outside the range of dnum"),
+            ))
+        }
+    }
+
+    /// Integer operands of DIV and MOD: integral and, for num, within ±8388608.
+    fn int_operand(&self, x: f64, limit: f64) -> R<f64> {
+        if x.fract() != 0.0 {
+            return Err(self.rerr(
+                "ERR_INT_NOTVAL",
+                format!("DIV and MOD need integer operands, got {x}"),
+            ));
+        }
+        if x.abs() > limit {
+            return Err(self.rerr(
+                "ERR_INT_MAXVAL",
+                format!("the integer {x} is too large for DIV or MOD"),
+            ));
+        }
+        Ok(x)
+    }
+
+    fn binary(&mut self, op: Op, l: &Ex, r: &Ex) -> R<Value> {
+        match op {
+            Op::NumAdd | Op::NumSub | Op::NumMul | Op::NumDiv | Op::NumIntDiv | Op::NumMod => {
+                let a = self.eval_num(l)?;
+                let b = self.eval_num(r)?;
+                let x = match op {
+                    Op::NumAdd => a + b,
+                    Op::NumSub => a - b,
+                    Op::NumMul => a * b,
+                    Op::NumDiv => {
+                        if b == 0.0 {
+                            return Err(self.rerr("ERR_DIVZERO", "division by zero"));
+                        }
+                        a / b
+                    }
+                    _ => {
+                        let a = self.int_operand(a as f64, 8_388_608.0)?;
+                        let b = self.int_operand(b as f64, 8_388_608.0)?;
+                        if b == 0.0 {
+                            return Err(self.rerr("ERR_DIVZERO", "division by zero"));
+                        }
+                        (if op == Op::NumIntDiv {
+                            (a / b).trunc()
+                        } else {
+                            a % b
+                        }) as f32
+                    }
+                };
+                Ok(Value::Num(self.check_num(x)?))
+            }
+            Op::DnumAdd
+            | Op::DnumSub
+            | Op::DnumMul
+            | Op::DnumDiv
+            | Op::DnumIntDiv
+            | Op::DnumMod => {
+                let a = self.eval_f64(l)?;
+                let b = self.eval_f64(r)?;
+                let x = match op {
+                    Op::DnumAdd => a + b,
+                    Op::DnumSub => a - b,
+                    Op::DnumMul => a * b,
+                    Op::DnumDiv => {
+                        if b == 0.0 {
+                            return Err(self.rerr("ERR_DIVZERO", "division by zero"));
+                        }
+                        a / b
+                    }
+                    _ => {
+                        let a = self.int_operand(a, 4_503_599_627_370_496.0)?;
+                        let b = self.int_operand(b, 4_503_599_627_370_496.0)?;
+                        if b == 0.0 {
+                            return Err(self.rerr("ERR_DIVZERO", "division by zero"));
+                        }
+                        if op == Op::DnumIntDiv {
+                            (a / b).trunc()
+                        } else {
+                            a % b
+                        }
+                    }
+                };
+                Ok(Value::Dnum(self.check_dnum(x)?))
+            }
+            Op::Lt | Op::Le | Op::Gt | Op::Ge | Op::NumEq | Op::NumNe => {
+                let a = self.eval_f64(l)?;
+                let b = self.eval_f64(r)?;
+                Ok(Value::Bool(match op {
+                    Op::Lt => a < b,
+                    Op::Le => a <= b,
+                    Op::Gt => a > b,
+                    Op::Ge => a >= b,
+                    Op::NumEq => a == b,
+                    _ => a != b,
+                }))
+            }
+            Op::ValEq | Op::ValNe => {
+                let a = self.eval(l)?;
+                let b = self.eval(r)?;
+                let eq = values_equal(&a, &b);
+                Ok(Value::Bool(if op == Op::ValEq { eq } else { !eq }))
+            }
+            Op::And | Op::Or | Op::Xor => {
+                // Both operands are always evaluated (no short-circuit), as we read the manual.
+                let a = self.eval_bool(l)?;
+                let b = self.eval_bool(r)?;
+                Ok(Value::Bool(match op {
+                    Op::And => a && b,
+                    Op::Or => a || b,
+                    _ => a ^ b,
+                }))
+            }
+            Op::StrAdd => {
+                let a = self.eval(l)?;
+                let b = self.eval(r)?;
+                let (Some(a), Some(b)) = (a.as_str(), b.as_str()) else {
+                    return Err(self.type_bug("string", &a));
+                };
+                let len = a.chars().count() + b.chars().count();
+                if len > 80 {
+                    return Err(self.rerr(
+                        "ERR_STRTOOLNG",
+                        format!("the string would have {len} characters; the limit is 80"),
+                    ));
+                }
+                let mut s = String::with_capacity(a.len() + b.len());
+                s.push_str(a);
+                s.push_str(b);
+                Ok(Value::str(&s))
+            }
+            Op::PosAdd | Op::PosSub | Op::PosCross => {
+                let a = self.eval(l)?.num_fields::<3>().unwrap_or_default();
+                let b = self.eval(r)?.num_fields::<3>().unwrap_or_default();
+                let out = match op {
+                    Op::PosAdd => [a[0] + b[0], a[1] + b[1], a[2] + b[2]],
+                    Op::PosSub => [a[0] - b[0], a[1] - b[1], a[2] - b[2]],
+                    _ => [
+                        a[1] * b[2] - a[2] * b[1],
+                        a[2] * b[0] - a[0] * b[2],
+                        a[0] * b[1] - a[1] * b[0],
+                    ],
+                };
+                Ok(Value::num_record(&out))
+            }
+            Op::PosMulNum | Op::NumMulPos => {
+                let (pv, sv) = if op == Op::PosMulNum { (l, r) } else { (r, l) };
+                let p = self.eval(pv)?.num_fields::<3>().unwrap_or_default();
+                let s = self.eval_f64(sv)?;
+                Ok(Value::num_record(&[p[0] * s, p[1] * s, p[2] * s]))
+            }
+            Op::OrientMul => {
+                let a = self.eval(l)?.num_fields::<4>().unwrap_or_default();
+                let b = self.eval(r)?.num_fields::<4>().unwrap_or_default();
+                Ok(Value::num_record(&super::rapid_pose::quat_mul(a, b)))
+            }
+        }
+    }
+
+    // ---- statements ---------------------------------------------------------------------
+
+    pub(crate) fn exec_block(&mut self, b: &Block) -> R<Flow> {
+        let mut i = 0;
+        while i < b.stmts.len() {
+            let st = &b.stmts[i];
+            match self.exec_stmt(st) {
+                Ok(Flow::Normal) => {
+                    self.retries = 0;
+                    i += 1;
+                }
+                Ok(Flow::Goto(l)) => match b.labels.iter().find(|(id, _)| *id == l) {
+                    Some(&(_, at)) => i = at as usize,
+                    None => return Ok(Flow::Goto(l)),
+                },
+                Ok(other) => return Ok(other),
+                Err(Unwind::Error(e)) => match self.handle_error(e)? {
+                    Flow::Retry => {}
+                    Flow::TryNext => i += 1,
+                    other => return Ok(other),
+                },
+                Err(u) => return Err(u),
+            }
+        }
+        Ok(Flow::Normal)
+    }
+
+    /// Offers a fresh error to the current routine's ERROR handler.
+    fn handle_error(&mut self, e: Box<RErr>) -> R<Flow> {
+        let prog = self.prog;
+        let Some(frame) = self.frames.last() else {
+            return Err(Unwind::Prop(e));
+        };
+        let routine = &prog.routines[frame.routine as usize];
+        let (Some(h), false) = (&routine.error, frame.in_handler) else {
+            return Err(Unwind::Prop(e));
+        };
+        if let Some(list) = &h.errnos {
+            let mut hit = false;
+            for x in list.iter() {
+                hit |= self.eval_f64(x)? == e.errno as f64;
+            }
+            if !hit {
+                return Err(Unwind::Prop(e));
+            }
+        }
+        self.mem[prog.errno_slot as usize] = Value::Num(e.errno as f32);
+        let saved_span = self.cur_span;
+        if let Some(f) = self.frames.last_mut() {
+            f.in_handler = true;
+            f.error = Some(e);
+        }
+        let res = self.exec_block(&h.body);
+        if let Some(f) = self.frames.last_mut() {
+            f.in_handler = false;
+        }
+        self.cur_span = saved_span;
+        match res? {
+            Flow::Retry => {
+                self.retries += 1;
+                if self.retries > MAX_RETRIES {
+                    self.retries = 0;
+                    return match self.rerr(
+                        "ERR_EXCRTYMAX",
+                        format!("RETRY was attempted more than {MAX_RETRIES} times"),
+                    ) {
+                        Unwind::Error(e) => Err(Unwind::Prop(e)),
+                        other => Err(other),
+                    };
+                }
+                Ok(Flow::Retry)
+            }
+            Flow::TryNext => Ok(Flow::TryNext),
+            Flow::Return(v) => Ok(Flow::Return(v)),
+            // Reaching the end of the handler ends the routine, as RETURN would.
+            Flow::Normal | Flow::Goto(_) => Ok(Flow::Return(None)),
+        }
+    }
+
+    fn exec_stmt(&mut self, st: &St) -> R<Flow> {
+        self.cur_span = st.span;
+        self.tick()?;
+        match &st.kind {
+            SK::Assign { target, value } => {
+                let v = self.eval(value)?;
+                let p = self.place(target)?;
+                self.store(&p, v);
+                Ok(Flow::Normal)
+            }
+            SK::Call(ex) => {
+                self.eval(ex)?;
+                Ok(Flow::Normal)
+            }
+            SK::LateCall { name, args } => {
+                self.late_call(name, args)?;
+                Ok(Flow::Normal)
+            }
+            SK::If {
+                branches,
+                otherwise,
+            } => {
+                for (c, body) in branches.iter() {
+                    if self.eval_bool(c)? {
+                        return self.exec_block(body);
+                    }
+                }
+                match otherwise {
+                    Some(b) => self.exec_block(b),
+                    None => Ok(Flow::Normal),
+                }
+            }
+            SK::For {
+                var,
+                from,
+                to,
+                step,
+                body,
+            } => {
+                let from = self.eval_num(from)?;
+                let to = self.eval_num(to)?;
+                let step = match step {
+                    Some(s) => self.eval_num(s)?,
+                    // Without STEP the loop counts towards the end value.
+                    None if from <= to => 1.0,
+                    None => -1.0,
+                };
+                let slot = self.base + *var as usize;
+                let mut v = from;
+                loop {
+                    if (step >= 0.0 && v > to) || (step < 0.0 && v < to) {
+                        return Ok(Flow::Normal);
+                    }
+                    self.mem[slot] = Value::Num(v);
+                    match self.exec_block(body)? {
+                        Flow::Normal => {}
+                        other => return Ok(other),
+                    }
+                    self.tick()?;
+                    v += step;
+                }
+            }
+            SK::While { cond, body } => {
+                while self.eval_bool(cond)? {
+                    match self.exec_block(body)? {
+                        Flow::Normal => {}
+                        other => return Ok(other),
+                    }
+                    self.tick()?;
+                    self.cur_span = st.span;
+                }
+                Ok(Flow::Normal)
+            }
+            SK::Test {
+                subject,
+                cases,
+                default,
+            } => {
+                let s = self.eval(subject)?;
+                for (vals, body) in cases.iter() {
+                    for v in vals.iter() {
+                        let v = self.eval(v)?;
+                        if values_equal(&s, &v) {
+                            return self.exec_block(body);
+                        }
+                    }
+                }
+                match default {
+                    Some(b) => self.exec_block(b),
+                    None => Ok(Flow::Normal),
+                }
+            }
+            SK::Label => Ok(Flow::Normal),
+            SK::Goto(l) => Ok(Flow::Goto(*l)),
+            SK::Return(e) => {
+                let v = match e {
+                    Some(e) => Some(self.eval(e)?),
+                    None => None,
+                };
+                Ok(Flow::Return(v))
+            }
+            SK::Exit => Err(Unwind::Exit),
+            SK::Raise(e) => {
+                let in_handler = self.frames.last().is_some_and(|f| f.in_handler);
+                match e {
+                    None => {
+                        let err = self.frames.last_mut().and_then(|f| f.error.take());
+                        match err {
+                            Some(err) => Err(Unwind::Prop(err)),
+                            None => {
+                                Err(self
+                                    .rerr("ERR_ARGVALERR", "RAISE without an error to re-raise"))
+                            }
+                        }
+                    }
+                    Some(e) => {
+                        let no = self.eval_f64(e)?;
+                        let err = self.rerr_no(no as i32, user_error_message(no as i32));
+                        match (err, in_handler) {
+                            (Unwind::Error(err), true) => Err(Unwind::Prop(err)),
+                            (other, _) => Err(other),
+                        }
+                    }
+                }
+            }
+            SK::Retry => Ok(Flow::Retry),
+            SK::TryNext => Ok(Flow::TryNext),
+        }
+    }
+
+    // ---- calls --------------------------------------------------------------------------
+
+    /// Calls a user routine with bound arguments; returns the FUNC value.
+    pub(crate) fn call_user(
+        &mut self,
+        rid: u32,
+        bounds: &[Bound],
+        call_span: Span,
+    ) -> R<Option<Value>> {
+        let prog = self.prog;
+        let r = &prog.routines[rid as usize];
+        if self.frames.len() >= self.max_depth {
+            let limit = self.max_depth;
+            return Err(self.fatal(|location, stack| ExecError::StackOverflow {
+                limit,
+                location,
+                stack,
+            }));
+        }
+        let new_base = self.mem.len();
+        let new_ref_base = self.refs.len();
+        self.mem.extend(r.slot_init.iter().cloned());
+        self.refs
+            .extend(std::iter::repeat_n(Place::ABSENT, r.nrefs as usize));
+        let bound = self.bind(r, bounds, new_base, new_ref_base);
+        let present = match bound {
+            Ok(p) => p,
+            Err(u) => {
+                self.mem.truncate(new_base);
+                self.refs.truncate(new_ref_base);
+                return Err(u);
+            }
+        };
+        self.frames.push(Frame {
+            routine: rid,
+            base: self.base as u32,
+            ref_base: self.ref_base as u32,
+            present,
+            call_span,
+            in_handler: false,
+            retries: self.retries,
+            error: None,
+        });
+        self.base = new_base;
+        self.ref_base = new_ref_base;
+        self.retries = 0;
+        let result = (|| -> R<Flow> {
+            for (slot, init) in &r.data_init {
+                let v = self.eval(init)?;
+                self.mem[self.base + *slot as usize] = v;
+            }
+            self.exec_block(&r.body)
+        })();
+        let frame = self.frames.pop().expect("pushed above");
+        self.base = frame.base as usize;
+        self.ref_base = frame.ref_base as usize;
+        self.retries = frame.retries;
+        self.mem.truncate(new_base);
+        self.refs.truncate(new_ref_base);
+        self.cur_span = call_span;
+        match result {
+            Ok(Flow::Return(v)) => match (&r.kind, v) {
+                (RoutineKindIr::Func(_), None) => Err(self.rerr(
+                    "ERR_FNCNORET",
+                    format!("function `{}` ended without returning a value", r.name),
+                )),
+                (_, v) => Ok(v),
+            },
+            Ok(_) => match r.kind {
+                RoutineKindIr::Func(_) => Err(self.rerr(
+                    "ERR_FNCNORET",
+                    format!("function `{}` ended without RETURN", r.name),
+                )),
+                _ => Ok(None),
+            },
+            // An error leaving a routine is raised again at the call in the caller.
+            Err(Unwind::Prop(e)) => Err(Unwind::Error(e)),
+            Err(u) => Err(u),
+        }
+    }
+
+    /// Evaluates arguments in the caller's context into the new frame's slots and references.
+    fn bind(
+        &mut self,
+        r: &RoutineIr,
+        bounds: &[Bound],
+        new_base: usize,
+        new_ref_base: usize,
+    ) -> R<u64> {
+        let mut present = 0u64;
+        for (pi, (p, b)) in r.params.iter().zip(bounds).enumerate() {
+            let mut b = b;
+            if let Bound::Cond(cp, inner) = b {
+                if !self.present_bit(*cp) {
+                    continue;
+                }
+                b = inner;
+            }
+            match b {
+                Bound::Absent | Bound::Cond(..) => continue,
+                Bound::Switch => {}
+                Bound::Value(ex) => {
+                    let v = self.eval(ex)?;
+                    self.mem[new_base + p.index as usize] = v;
+                }
+                Bound::Ref(ex) => {
+                    let place = self.place(ex)?;
+                    self.refs[new_ref_base + p.index as usize] = place;
+                }
+            }
+            if pi < 64 {
+                present |= 1 << pi;
+            }
+        }
+        Ok(present)
+    }
+
+    /// `%name% args;`: finds the procedure at run time and binds the arguments by name and order.
+    fn late_call(&mut self, name: &Ex, args: &[LArg]) -> R<()> {
+        let v = self.eval(name)?;
+        let n = v.as_str().unwrap_or_default().to_string();
+        let prog = self.prog;
+        let Some(rid) = prog.find_routine(&n) else {
+            return Err(self.rerr(
+                "ERR_REFUNKPRC",
+                format!("late-bound call of unknown procedure `{n}`"),
+            ));
+        };
+        let r = &prog.routines[rid as usize];
+        if !matches!(r.kind, RoutineKindIr::Proc) {
+            return Err(self.rerr("ERR_CALLPROC", format!("`{n}` is not a procedure")));
+        }
+        let mut bounds = vec![Bound::Absent; r.params.len()];
+        let mut next_req = 0usize;
+        for a in args {
+            let (idx, cond) = match &a.kind {
+                LArgKind::Required(None) => {
+                    while next_req < r.params.len() && r.params[next_req].optional {
+                        next_req += 1;
+                    }
+                    next_req += 1;
+                    (
+                        next_req.checked_sub(1).filter(|i| *i < r.params.len()),
+                        None,
+                    )
+                }
+                LArgKind::Required(Some(pn)) => (
+                    r.params
+                        .iter()
+                        .position(|p| p.name.eq_ignore_ascii_case(pn)),
+                    None,
+                ),
+                LArgKind::Optional(pn) => (
+                    r.params
+                        .iter()
+                        .position(|p| p.optional && p.name.eq_ignore_ascii_case(pn)),
+                    None,
+                ),
+                LArgKind::Conditional(pn, cp) => (
+                    r.params
+                        .iter()
+                        .position(|p| p.optional && p.name.eq_ignore_ascii_case(pn)),
+                    Some(*cp),
+                ),
+            };
+            let Some(idx) = idx else {
+                return Err(self.rerr(
+                    "ERR_CALLPROC",
+                    format!("argument does not match a parameter of `{}`", r.name),
+                ));
+            };
+            let p = &r.params[idx];
+            let b = match (&a.ex, p.ty.ty == super::types::Ty::Switch) {
+                (_, true) => Bound::Switch,
+                (Some(ex), false) if p.by_ref => {
+                    if !ex.is_place() {
+                        return Err(self.rerr(
+                            "ERR_CALLPROC",
+                            format!("argument `{}` of `{}` must be a variable", p.name, r.name),
+                        ));
+                    }
+                    Bound::Ref(ex.clone())
+                }
+                (Some(ex), false) => Bound::Value(ex.clone()),
+                (None, false) => {
+                    return Err(self.rerr(
+                        "ERR_CALLPROC",
+                        format!("argument `{}` of `{}` needs a value", p.name, r.name),
+                    ));
+                }
+            };
+            bounds[idx] = match cond {
+                Some(cp) => Bound::Cond(cp, Box::new(b)),
+                None => b,
+            };
+        }
+        if let Some(p) = r
+            .params
+            .iter()
+            .zip(&bounds)
+            .find(|(p, b)| !p.optional && matches!(b, Bound::Absent))
+        {
+            return Err(self.rerr(
+                "ERR_CALLPROC",
+                format!("missing argument `{}` of `{}`", p.0.name, r.name),
+            ));
+        }
+        self.call_user(rid, &bounds, self.cur_span)?;
+        Ok(())
+    }
+
+    /// Whether a built-in argument slot holds an argument (conditional ones depend on the caller).
+    pub(crate) fn arg_given(&self, a: &BArg) -> bool {
+        match a {
+            BArg::None => false,
+            BArg::Ex(_) => true,
+            BArg::Cond(cp, _) => self.present_bit(*cp),
+        }
+    }
+
+    pub(crate) fn arg_ex<'a>(&self, a: &'a BArg) -> Option<&'a Ex> {
+        match a {
+            BArg::Ex(e) => Some(e),
+            BArg::Cond(cp, e) if self.present_bit(*cp) => Some(e),
+            _ => None,
+        }
+    }
+
+    pub(crate) fn builtin(&mut self, b: B, args: &[BArg]) -> R<Option<Value>> {
+        super::bi::call(self, b, args)
+    }
+}
+
+fn bounds_message(a: &Array, ix: &[i64]) -> String {
+    let idx: Vec<String> = ix.iter().map(|i| i.to_string()).collect();
+    let dims: Vec<String> = a.dims[..a.ndims as usize]
+        .iter()
+        .map(|d| d.to_string())
+        .collect();
+    format!(
+        "index {{{}}} is outside the array's bounds {{{}}}",
+        idx.join(","),
+        dims.join(",")
+    )
+}
+
+fn user_error_message(errno: i32) -> String {
+    match super::error::errno_name(errno) {
+        Some(n) => format!("{n} raised by the program"),
+        None => format!("error {errno} raised by the program"),
+    }
+}
+
+/// Equality of two values; numbers compare by value across num and dnum.
+pub(crate) fn values_equal(a: &Value, b: &Value) -> bool {
+    match (a.as_f64(), b.as_f64()) {
+        (Some(x), Some(y)) => x == y,
+        _ => match (a, b) {
+            (Value::Record(x), Value::Record(y)) => {
+                x.len() == y.len() && x.iter().zip(y.iter()).all(|(p, q)| values_equal(p, q))
+            }
+            _ => a == b,
+        },
+    }
+}

@@ -1,0 +1,258 @@
+//! The executable form of a program: the AST with every name resolved to a storage slot, a
+//! routine or a built-in, operators specialised by operand type, and aggregates typed.
+
+use super::builtins::B;
+use super::types::{Ty, TyA};
+use super::value::Value;
+use crate::rapid::ast::{ParamMode, Span};
+
+/// Arithmetic and logic specialised by operand types at load time.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Op {
+    NumAdd,
+    NumSub,
+    NumMul,
+    NumDiv,
+    NumIntDiv,
+    NumMod,
+    DnumAdd,
+    DnumSub,
+    DnumMul,
+    DnumDiv,
+    DnumIntDiv,
+    DnumMod,
+    StrAdd,
+    PosAdd,
+    PosSub,
+    PosMulNum,
+    NumMulPos,
+    PosCross,
+    OrientMul,
+    /// Numeric comparisons (num and dnum compared as f64).
+    Lt,
+    Le,
+    Gt,
+    Ge,
+    NumEq,
+    NumNe,
+    /// Structural equality of any value type.
+    ValEq,
+    ValNe,
+    And,
+    Or,
+    Xor,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum UnOp {
+    NumNeg,
+    DnumNeg,
+    PosNeg,
+    Not,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub enum Ex {
+    Lit(Value),
+    /// Routine-frame slot: IN parameters, routine data, FOR variables.
+    Local(u32),
+    /// An optional IN parameter's slot; reading it when absent raises ERR_NOTPRES.
+    OptLocal {
+        slot: u32,
+        param: u32,
+    },
+    /// Module data slot.
+    Global(u32),
+    /// A VAR/INOUT/PERS parameter: index into the frame's references.
+    RefParam(u32),
+    Field(Box<Ex>, u32),
+    Index(Box<Ex>, Box<[Ex]>),
+    Unary(UnOp, Box<Ex>),
+    Bin(Op, Box<Ex>, Box<Ex>),
+    /// A call of a user FUNC (or PROC, as a statement).
+    Call(u32, Box<[Bound]>),
+    Builtin(B, Box<[BArg]>),
+    /// A record or array aggregate; `Some(dims)` for arrays.
+    Agg(Option<[u32; 3]>, u8, Box<[Ex]>),
+    /// `Present(p)` for parameter `p` of the current routine.
+    Present(u32),
+    /// Converts a `num` to `dnum` (or back) where the types meet.
+    ToDnum(Box<Ex>),
+    ToNum(Box<Ex>),
+}
+
+impl Ex {
+    /// Whether the expression denotes storage that can be referenced (for VAR/INOUT arguments).
+    pub fn is_place(&self) -> bool {
+        match self {
+            Ex::Local(_) | Ex::OptLocal { .. } | Ex::Global(_) | Ex::RefParam(_) => true,
+            Ex::Field(b, _) | Ex::Index(b, _) => b.is_place(),
+            _ => false,
+        }
+    }
+}
+
+/// How one parameter of a user routine is bound at a call.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Bound {
+    Absent,
+    Value(Ex),
+    Ref(Ex),
+    Switch,
+    /// `\p?q`: bound only if the caller's parameter `q` is present.
+    Cond(u32, Box<Bound>),
+}
+
+/// One argument slot of a built-in, by position in the built-in's signature.
+#[derive(Debug, Clone, PartialEq)]
+pub enum BArg {
+    None,
+    Ex(Ex),
+    /// `\p?q`: passed only if the caller's parameter `q` is present.
+    Cond(u32, Ex),
+}
+
+/// A late-bound call's argument, bound when the callee is known.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LArg {
+    pub kind: LArgKind,
+    pub ex: Option<Ex>,
+    pub span: Span,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub enum LArgKind {
+    Required(Option<String>),
+    Optional(String),
+    Conditional(String, u32),
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct St {
+    pub kind: SK,
+    pub span: Span,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub enum SK {
+    Assign {
+        target: Ex,
+        value: Ex,
+    },
+    /// A procedure call (user or built-in); the value, if any, is discarded.
+    Call(Ex),
+    LateCall {
+        name: Ex,
+        args: Box<[LArg]>,
+    },
+    If {
+        branches: Box<[(Ex, Block)]>,
+        otherwise: Option<Block>,
+    },
+    For {
+        var: u32,
+        from: Ex,
+        to: Ex,
+        step: Option<Ex>,
+        body: Block,
+    },
+    While {
+        cond: Ex,
+        body: Block,
+    },
+    Test {
+        subject: Ex,
+        cases: Box<[(Box<[Ex]>, Block)]>,
+        default: Option<Block>,
+    },
+    Label,
+    Goto(u32),
+    Return(Option<Ex>),
+    Exit,
+    Raise(Option<Ex>),
+    Retry,
+    TryNext,
+}
+
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Block {
+    pub stmts: Box<[St]>,
+    /// Labels defined directly in this block: label id and statement index.
+    pub labels: Box<[(u32, u32)]>,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct ParamIr {
+    pub name: String,
+    pub mode: ParamMode,
+    pub optional: bool,
+    pub by_ref: bool,
+    /// Frame slot (by value) or reference index (by reference).
+    pub index: u32,
+    pub ty: TyA,
+    /// Index of the alternative group the parameter belongs to.
+    pub group: u32,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub enum RoutineKindIr {
+    Proc,
+    Func(TyA),
+    Trap,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct RoutineIr {
+    pub name: String,
+    pub kind: RoutineKindIr,
+    pub params: Vec<ParamIr>,
+    pub nslots: u32,
+    pub nrefs: u32,
+    /// Initial values of the frame slots (parameters are overwritten when bound).
+    pub slot_init: Vec<Value>,
+    /// Routine data with initialisers evaluated at every call, in declaration order.
+    pub data_init: Vec<(u32, Ex)>,
+    pub body: Block,
+    pub error: Option<Handler>,
+    pub span: Span,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct Handler {
+    pub errnos: Option<Box<[Ex]>>,
+    pub body: Block,
+}
+
+/// A module-level datum.
+#[derive(Debug, Clone, PartialEq)]
+pub struct GlobalIr {
+    pub name: String,
+    pub ty: TyA,
+    pub constant: bool,
+    pub init: Option<Ex>,
+    pub span: Span,
+}
+
+/// The loaded program of one task.
+#[derive(Debug, Clone)]
+pub struct Program {
+    pub types: super::types::TypeRegistry,
+    pub globals: Vec<GlobalIr>,
+    /// Initial storage for every global slot (defaults; initialisers run at load).
+    pub global_init: Vec<Value>,
+    pub routines: Vec<RoutineIr>,
+    /// Case-folded routine name to index, for `main` and late binding (global routines only).
+    pub routine_index: std::collections::HashMap<String, u32>,
+    pub errno_slot: u32,
+}
+
+impl Program {
+    pub fn find_routine(&self, name: &str) -> Option<u32> {
+        self.routine_index.get(&name.to_ascii_lowercase()).copied()
+    }
+}
+
+/// A type of a value that is known to be a given record (for pose math on `pos`/`orient`).
+pub fn is_record(t: TyA, id: Option<u16>) -> bool {
+    t.dims == 0 && matches!((t.ty, id), (Ty::Record(a), Some(b)) if a == b)
+}
