@@ -57,9 +57,3 @@ pub fn main() -> ExitCode {
         Command::Otg(args) => otg::run(args),
     }
 }
-
-/// Reports a subcommand whose implementation has not landed yet, as a usage error.
-pub(crate) fn not_yet(command: &str, issue: u32) -> ExitCode {
-    eprintln!("error: `rapidvc {command}` is not implemented yet (tracked in issue {issue})");
-    ExitCode::from(EXIT_USAGE)
-}
