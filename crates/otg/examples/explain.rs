@@ -43,6 +43,9 @@ fn main() {
             Some("time_if_necessary") => Synchronization::TimeIfNecessary,
             _ => Synchronization::Time,
         };
+        input.minimum_duration = v
+            .get("minimum_duration")
+            .and_then(serde_json::Value::as_f64);
         if v["control_interface"].as_str() == Some("velocity") {
             input.control_interface = ControlInterface::Velocity;
         }

@@ -294,7 +294,106 @@ pub(crate) fn step2(pb: &Problem, duration: f64) -> Option<Profile> {
             return out.found;
         }
     }
+    for dir in directions(&pb.lim) {
+        if step2_uddu_free_hold(pb, dir, duration, &mut out) {
+            return out.found;
+        }
+    }
     None
+}
+
+/// Step-2 families of shape UDDU without cruise in which one acceleration plateau is held at a value
+/// below its limit (needed just above a minimum duration whose profile has an acceleration plateau).
+fn step2_uddu_free_hold(pb: &Problem, dir: Dir, duration: f64, out: &mut First) -> bool {
+    let (s, f) = (pb.start, pb.target);
+    let dv = f.v - s.v;
+    let j = dir.j;
+    let jerks = UDDU(j);
+    let t = duration;
+    let (au, ad) = (dir.a_up, dir.a_down);
+    let acc_lo = pb.lim.a_min * 1.0000001 - 1e-9;
+    let acc_hi = pb.lim.a_max * 1.0000001 + 1e-9;
+    let one = c(1.0);
+    let x = Poly::linear(0.0, 1.0);
+    let beta = t + (s.a - f.a) / j;
+    let cst = (f.a * f.a - s.a * s.a) / (2.0 * j) - dv;
+    let span = (au - ad) * 1.0000001;
+    let (u_lo, u_hi) = if span > 0.0 { (0.0, span) } else { (span, 0.0) };
+    // The hold takes the time the ramps leave: T - (2 a1 - a0 - 2 a5 + af) / j.
+    let rest =
+        |a1: Poly, a5: Poly| Poly::constant(t) - (a1 * 2.0 + (-s.a) - a5 * 2.0 + f.a) * (1.0 / j);
+    if beta != 0.0 {
+        // Free hold at a5 after the merged ramp: x = a1 - a5, (a1 - a5)^2 / j + a5 beta + c = 0.
+        let a5 = (x * x * (1.0 / j) + cst) * (-1.0 / beta);
+        let a1 = a5 + x;
+        let n = [
+            (a1 + (-s.a)) * (1.0 / j),
+            Poly::ZERO,
+            x * (1.0 / j),
+            Poly::ZERO,
+            Poly::ZERO,
+            rest(a1, a5),
+            (a5 * -1.0 + f.a) * (1.0 / j),
+        ];
+        if solve_family(pb, jerks, one, n, u_lo, u_hi, Shape::Uddu, out) {
+            return true;
+        }
+        // Free hold at a1 before the merged ramp: -(a1 - a5)^2 / j + a1 beta + c = 0.
+        let a1 = (x * x * (1.0 / j) + (-cst)) * (1.0 / beta);
+        let a5 = a1 - x;
+        let n = [
+            (a1 + (-s.a)) * (1.0 / j),
+            rest(a1, a5),
+            x * (1.0 / j),
+            Poly::ZERO,
+            Poly::ZERO,
+            Poly::ZERO,
+            (a5 * -1.0 + f.a) * (1.0 / j),
+        ];
+        if solve_family(pb, jerks, one, n, u_lo, u_hi, Shape::Uddu, out) {
+            return true;
+        }
+    }
+    // First plateau at its limit, second held below its limit: x = a5, d = a5 - a_up.
+    {
+        let a1 = c(au);
+        let sum = rest(a1, x);
+        let r = (x * x * 2.0 + (-2.0 * au * au + s.a * s.a - f.a * f.a)) * (1.0 / (2.0 * j)) + dv;
+        let d = x + (-au);
+        let h5 = r - sum * au;
+        let h1 = sum * d - h5;
+        let n = [
+            d * ((au - s.a) / j),
+            h1,
+            (x * -1.0 + au) * d * (1.0 / j),
+            Poly::ZERO,
+            Poly::ZERO,
+            h5,
+            (x * -1.0 + f.a) * d * (1.0 / j),
+        ];
+        if solve_family(pb, jerks, d, n, acc_lo, acc_hi, Shape::Uddu, out) {
+            return true;
+        }
+    }
+    // First plateau held below its limit, second at its limit: x = a1, d = a1 - a_down.
+    {
+        let a5 = c(ad);
+        let sum = rest(x, a5);
+        let r = (x * x * -2.0 + (s.a * s.a + 2.0 * ad * ad - f.a * f.a)) * (1.0 / (2.0 * j)) + dv;
+        let d = x + (-ad);
+        let h1 = r - sum * ad;
+        let h5 = sum * d - h1;
+        let n = [
+            (x + (-s.a)) * d * (1.0 / j),
+            h1,
+            (x + (-ad)) * d * (1.0 / j),
+            Poly::ZERO,
+            Poly::ZERO,
+            h5,
+            d * ((f.a - ad) / j),
+        ];
+        solve_family(pb, jerks, d, n, acc_lo, acc_hi, Shape::Uddu, out)
+    }
 }
 
 /// Step-2 families with a cruise phase at zero acceleration (phase 3 absorbs the remaining time).

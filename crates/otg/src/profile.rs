@@ -201,6 +201,18 @@ impl Profile {
     /// continued with its velocity and acceleration.
     pub fn at_time(&self, t: f64) -> Sample {
         let t = if t.is_finite() { t.max(0.0) } else { 0.0 };
+        // At and after the end the final state is exact; walking the phases would lose it to
+        // rounding of the accumulated phase times on very long profiles.
+        let total = self.duration();
+        if t >= total {
+            let (p, v, a) = integrate(t - total, self.p[7], self.v[7], self.a[7], 0.0);
+            return Sample {
+                position: p,
+                velocity: v,
+                acceleration: a,
+                jerk: 0.0,
+            };
+        }
         let mut t_rel = t;
         // Brake pre-trajectory first.
         let mut s = self.brake_start;
