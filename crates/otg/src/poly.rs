@@ -156,14 +156,14 @@ impl Mul for Poly {
         let mut p = Poly::ZERO;
         // Degrees in this crate stay at six or below; the clamp only guards against misuse.
         let deg = (self.deg + rhs.deg).min(MAX_DEGREE);
-        for i in 0..=self.deg {
-            if self.c[i] == 0.0 {
+        for i in 0..=self.deg.min(MAX_DEGREE) {
+            let ci = self.c[i];
+            if ci == 0.0 {
                 continue;
             }
-            for k in 0..=rhs.deg {
-                if i + k <= MAX_DEGREE {
-                    p.c[i + k] += self.c[i] * rhs.c[k];
-                }
+            let top = rhs.deg.min(MAX_DEGREE - i);
+            for (k, ck) in rhs.c[..=top].iter().enumerate() {
+                p.c[i + k] += ci * ck;
             }
         }
         p.deg = deg;
@@ -219,6 +219,13 @@ impl Roots {
 }
 
 fn roots_rec(p: &Poly, lo: f64, hi: f64, out: &mut Roots) {
+    let abs_tol = 1e-15 * lo.abs().max(hi.abs()).max(f64::MIN_POSITIVE);
+    roots_level(p, lo, hi, abs_tol, 1e-15, out);
+}
+
+/// Roots at one level of the derivative recursion; `rel_tol` is the bracket width at which a root is
+/// accepted. Critical points only separate monotonic pieces, so deeper levels use a looser tolerance.
+fn roots_level(p: &Poly, lo: f64, hi: f64, abs_tol: f64, rel_tol: f64, out: &mut Roots) {
     match p.deg {
         0 => {}
         1 => {
@@ -234,7 +241,14 @@ fn roots_rec(p: &Poly, lo: f64, hi: f64, out: &mut Roots) {
             // Between consecutive critical points the polynomial is monotonic, so each sign change
             // there holds exactly one root.
             let mut crit = Roots::new();
-            roots_rec(&p.derivative().trimmed(), lo, hi, &mut crit);
+            roots_level(
+                &p.derivative().trimmed(),
+                lo,
+                hi,
+                abs_tol * 1e3,
+                1e-10,
+                &mut crit,
+            );
             let scale =
                 p.c.iter()
                     .take(p.deg + 1)
@@ -249,7 +263,7 @@ fn roots_rec(p: &Poly, lo: f64, hi: f64, out: &mut Roots) {
                 let right = if idx < n { crit.values[idx] } else { hi };
                 let f_right = p.eval(right);
                 if (f_left < 0.0 && f_right > 0.0) || (f_left > 0.0 && f_right < 0.0) {
-                    out.push(refine(p, left, right, f_left));
+                    out.push(refine(p, left, right, f_left, f_right, abs_tol, rel_tol));
                 } else if idx < n && f_right != 0.0 {
                     // A critical point that touches zero is a double root.
                     let x_mag = right.abs().max(1.0);
@@ -301,10 +315,24 @@ fn quadratic_roots(a: f64, b: f64, c: f64, lo: f64, hi: f64, out: &mut Roots) {
 }
 
 /// Safeguarded Newton iteration on a bracket with a sign change.
-fn refine(p: &Poly, mut lo: f64, mut hi: f64, f_lo: f64) -> f64 {
+fn refine(
+    p: &Poly,
+    mut lo: f64,
+    mut hi: f64,
+    f_lo: f64,
+    f_hi: f64,
+    abs_tol: f64,
+    rel_tol: f64,
+) -> f64 {
     let lo_negative = f_lo < 0.0;
-    let mut x = 0.5 * (lo + hi);
-    for _ in 0..100 {
+    // Start at the secant through the bracket ends: on a monotonic piece it is usually close.
+    let secant = lo - f_lo * (hi - lo) / (f_hi - f_lo);
+    let mut x = if secant > lo && secant < hi {
+        secant
+    } else {
+        0.5 * (lo + hi)
+    };
+    for _ in 0..80 {
         let (f, df) = p.eval_with_derivative(x);
         if f == 0.0 {
             return x;
@@ -320,9 +348,8 @@ fn refine(p: &Poly, mut lo: f64, mut hi: f64, f_lo: f64) -> f64 {
         } else {
             0.5 * (lo + hi)
         };
-        if (next - x).abs() <= 1e-15 * x.abs().max(1e-300)
-            || hi - lo <= 1e-15 * hi.abs().max(lo.abs())
-        {
+        let tol = abs_tol + rel_tol * next.abs();
+        if (next - x).abs() <= tol || hi - lo <= tol {
             return next;
         }
         x = next;

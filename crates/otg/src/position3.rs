@@ -48,10 +48,18 @@ fn directions(lim: &Limits) -> [Dir; 2] {
 /// For cruise families (`cruise`), the acceleration is exactly zero in phase 3; dropping its
 /// numerically non-zero residue keeps the long cruise from swamping the polynomial.
 fn final_position_poly(s: State, jerks: &[f64; 7], d: Poly, n: &[Poly; 7], cruise: bool) -> Poly {
-    let d2 = d * d;
-    let mut a = d * s.a;
-    let mut v = d2 * s.v;
-    let mut p = d2 * d * s.p;
+    // Most families have d = 1; skip the products then.
+    let unit = d == Poly::constant(1.0);
+    let (mut a, mut v, mut p) = if unit {
+        (
+            Poly::constant(s.a),
+            Poly::constant(s.v),
+            Poly::constant(s.p),
+        )
+    } else {
+        let d2 = d * d;
+        (d * s.a, d2 * s.v, d2 * d * s.p)
+    };
     for i in 0..7 {
         if cruise && i == 3 {
             a = Poly::ZERO;
@@ -81,7 +89,12 @@ fn solve_family(
     out: &mut impl Sink,
 ) -> bool {
     let cruise = n[3] != Poly::ZERO;
-    let residual = final_position_poly(pb.start, &jerks, d, &n, cruise) - d * d * d * pb.target.p;
+    let d3 = if d == Poly::constant(1.0) {
+        d
+    } else {
+        d * d * d
+    };
+    let residual = final_position_poly(pb.start, &jerks, d, &n, cruise) - d3 * pb.target.p;
     let (lo, hi) = if lo <= hi { (lo, hi) } else { (hi, lo) };
     let bound = residual.root_bound();
     let lo = lo.max(-bound);
@@ -116,7 +129,13 @@ fn c(x: f64) -> Poly {
 pub(crate) fn step1(pb: &Problem, out: &mut Candidates) {
     let (s, f) = (pb.start, pb.target);
     let dv = f.v - s.v;
+    // Between states at rest the time-optimal profile is unique and nothing is blocked, so the
+    // first valid profile is the answer.
+    let at_rest = s.v == 0.0 && s.a == 0.0 && f.v == 0.0 && f.a == 0.0;
     for dir in directions(&pb.lim) {
+        if at_rest && out.len() > 0 {
+            return;
+        }
         let j = dir.j;
         let jerks = UDDU(j);
 
