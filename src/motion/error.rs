@@ -1,0 +1,60 @@
+//! The error type of the motion layer.
+
+use crate::kinematics::KinematicsError;
+
+/// Why a move could not be planned. Lengths are in metres and angles in radians, as everywhere
+/// inside the motion layer; the RAPID boundary converts them for messages.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum MotionError {
+    /// The target (or a point on the path to it) is out of the robot's reach.
+    #[error("position [{:.3}, {:.3}, {:.3}] mm is out of reach: {reason}", position_m[0] * 1e3, position_m[1] * 1e3, position_m[2] * 1e3)]
+    Unreachable { position_m: [f64; 3], reason: String },
+    /// A joint would leave its working range. `joint` counts from 0.
+    #[error("joint {} would be at {:.3}°, outside its limits [{:.3}°, {:.3}°]", joint + 1, value.to_degrees(), min.to_degrees(), max.to_degrees())]
+    JointLimit { joint: usize, value: f64, min: f64, max: f64 },
+    /// The path under `ConfL \On` ends in another configuration than the programmed one.
+    #[error("configuration change under ConfL \\On: programmed [{}, {}, {}, {}], the path reaches [{}, {}, {}, {}]",
+        programmed[0], programmed[1], programmed[2], programmed[3], reached[0], reached[1], reached[2], reached[3])]
+    ConfigurationChange { programmed: [i32; 4], reached: [i32; 4] },
+    /// No joint solution with the programmed configuration under `ConfJ \On`/`ConfL \On`.
+    #[error("no solution with configuration [{}, {}, {}, {}] for the target", conf[0], conf[1], conf[2], conf[3])]
+    NoSolutionForConf { conf: [i32; 4] },
+    /// A linear or circular path passes through a wrist singularity (allowed with `SingArea \Wrist`).
+    #[error("the path passes through a wrist singularity (axis 5 at {:.4}°) at {:.1} % of the path; use SingArea \\Wrist or a joint move", axis5_rad.to_degrees(), fraction * 100.0)]
+    Singularity { axis5_rad: f64, fraction: f64 },
+    /// The three points of a circle do not define one.
+    #[error("MoveC: {reason}")]
+    InvalidCircle { reason: &'static str },
+    /// A numeric argument is unusable (zero speed, negative zone, NaN).
+    #[error("invalid {what}: {value}")]
+    InvalidArgument { what: &'static str, value: f64 },
+    /// The joint target has another number of axes than the robot.
+    #[error("the joint target has {got} axes, the robot {expected}")]
+    AxisCount { expected: usize, got: usize },
+    /// The trajectory generator rejected the problem (a defect of the limits or the planner).
+    #[error("trajectory generation failed: {0}")]
+    Trajectory(#[from] otg::OtgError),
+    /// Another kinematics failure.
+    #[error("kinematics: {0}")]
+    Kinematics(KinematicsError),
+}
+
+impl MotionError {
+    /// Maps a kinematics error of an IK call at `position_m` to the motion error a user can act on.
+    pub fn from_ik(err: KinematicsError, position_m: [f64; 3]) -> MotionError {
+        match err {
+            KinematicsError::Unreachable { reason, distance_m } => MotionError::Unreachable {
+                position_m,
+                reason: format!("{reason} (about {:.1} mm outside the workspace)", distance_m * 1e3),
+            },
+            KinematicsError::NotConverged { position_error_m, .. } => MotionError::Unreachable {
+                position_m,
+                reason: format!("inverse kinematics did not converge (residual {:.3} mm)", position_error_m * 1e3),
+            },
+            KinematicsError::JointLimit { joint, value, min, max } => MotionError::JointLimit { joint, value, min, max },
+            KinematicsError::NoSolutionForConf { conf, .. } => MotionError::NoSolutionForConf { conf },
+            other => MotionError::Kinematics(other),
+        }
+    }
+}

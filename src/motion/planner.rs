@@ -1,0 +1,899 @@
+//! The motion planner: turns move commands into joint samples on the interpolation grid.
+//!
+//! Every move is first planned on its own, from rest to rest: joint moves with `otg` (per-axis
+//! velocity, acceleration and jerk limits, the selected PTP variant), Cartesian moves as an exact
+//! line or circle whose path parameter follows a jerk-limited 1-DoF profile limited by `v_tcp`,
+//! `v_ori` and the joint limits. A fly-by point then blends the end of one move with the start of
+//! the next by overlapping them in time (superposition: the deceleration of the first runs while the
+//! second accelerates), in Cartesian space for two Cartesian moves and in joint space otherwise.
+//! The overlap starts when the first move enters its zone; it is postponed, cycle by cycle, until
+//! every blended sample lies inside the zone sphere and within the joint limits, so the corner path
+//! never leaves the sphere. Moves next to a corner use half the acceleration and jerk limits, so the
+//! sum of two overlapping moves stays within the robot's limits.
+//!
+//! The planner is fed in program order and emits samples and events to a [`MotionSink`] as soon as
+//! they are final: samples of a fly-by move are held back until the next move is known (or the
+//! program synchronises), exactly the look-ahead a controller's path planner needs.
+
+use std::collections::VecDeque;
+
+use nalgebra::Vector3;
+use otg::{DofLimits, DofState, Input, Otg, Trajectory};
+
+use super::path::{CartPath, MIN_ANGLE_RAD, MIN_LENGTH_M};
+use super::segment::{Corner, Seg, SegKind, limit_ratios, pad};
+use super::types::{
+    CartTarget, Modes, MotionEvent, MotionEventKind, MotionSample, MotionSettings, MotionSink, MoveCommand, MoveKind,
+};
+use super::MotionError;
+use crate::kinematics::rotation::angle_between;
+use crate::kinematics::{JointVector, Pose};
+use crate::robot::{IkRequest, IkSolver, RobotModel};
+
+/// Acceleration and jerk share of a move next to a corner: two overlapping moves sum to the limit.
+const CORNER_SHARE: f64 = 0.5;
+/// Safety margin of the planned limits below the robot's limits (the samples are checked anyway).
+const PLAN_MARGIN: f64 = 0.98;
+/// A joint step between planning samples larger than this means the IK switched branches.
+const BRANCH_JUMP_RAD: f64 = 0.5;
+
+/// When the instruction that pushed a move may let the program continue.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PushOutcome {
+    /// Virtual time (ns) at which the program pointer may continue: the start of the move for
+    /// fly-by points and `\Conc`, the arrival for stop points.
+    pub continue_at_ns: u64,
+    /// Virtual time (ns) at which the robot starts the move.
+    pub start_ns: u64,
+}
+
+/// The motion planner of one robot.
+#[derive(Debug)]
+pub struct Planner {
+    robot: RobotModel,
+    settings: MotionSettings,
+    /// The modal settings (`ConfJ`, `ConfL`, `SingArea`, `VelSet`, `AccSet`).
+    pub modes: Modes,
+    dof: usize,
+    dt: f64,
+    otg: Otg,
+    traj: Trajectory,
+    otg_buf: Vec<otg::Sample>,
+    segs: VecDeque<Seg>,
+    /// The last segment is a fly-by point waiting for its successor.
+    pending: bool,
+    /// Where the planned motion ends.
+    rest_q: JointVector,
+    rest_tool: Pose,
+    /// The next tick to emit.
+    emitted: u64,
+    /// The latest program time seen, in ticks: rest samples up to it are final.
+    horizon: u64,
+    last_tcp: Option<Vector3<f64>>,
+    scratch: Vec<f64>,
+}
+
+impl Planner {
+    /// A planner for `robot` standing still at `start_q` (radians or metres, one per axis).
+    pub fn new(robot: RobotModel, settings: MotionSettings, start_q: &[f64]) -> Result<Planner, MotionError> {
+        let dof = robot.dof();
+        if start_q.len() != dof {
+            return Err(MotionError::AxisCount {
+                expected: dof,
+                got: start_q.len(),
+            });
+        }
+        robot.chain.check_limits(start_q).map_err(|e| MotionError::from_ik(e, [0.0; 3]))?;
+        if settings.cycle_ns == 0 {
+            return Err(MotionError::InvalidArgument {
+                what: "interpolation cycle (ns)",
+                value: 0.0,
+            });
+        }
+        let rest_q = JointVector::from_slice(start_q).ok_or(MotionError::AxisCount {
+            expected: dof,
+            got: start_q.len(),
+        })?;
+        let dt = settings.cycle_s();
+        Ok(Planner {
+            otg: Otg::new(dof, dt),
+            traj: Trajectory::new(),
+            otg_buf: vec![otg::Sample::default(); dof],
+            robot,
+            settings,
+            modes: Modes::default(),
+            dof,
+            dt,
+            segs: VecDeque::new(),
+            pending: false,
+            rest_q,
+            rest_tool: Pose::IDENTITY,
+            emitted: 0,
+            horizon: 0,
+            last_tcp: None,
+            scratch: Vec::new(),
+        })
+    }
+
+    /// The robot model.
+    pub fn robot(&self) -> &RobotModel {
+        &self.robot
+    }
+
+    /// The settings.
+    pub fn settings(&self) -> &MotionSettings {
+        &self.settings
+    }
+
+    /// The joints where the planned motion ends (the robot's position once it is at rest).
+    pub fn planned_end_joints(&self) -> JointVector {
+        self.rest_q
+    }
+
+    /// The TCP (world) where the planned motion ends, for `tool`.
+    pub fn planned_end_tcp(&self, tool: &Pose) -> Pose {
+        let flange = self.robot.fk(&self.rest_q).unwrap_or(Pose::IDENTITY);
+        self.settings.base_in_world.compose(&flange).compose(tool)
+    }
+
+    fn tick_of(&self, t_ns: u64) -> u64 {
+        t_ns.div_ceil(self.settings.cycle_ns)
+    }
+
+    fn ns_of(&self, tick: u64) -> u64 {
+        tick.saturating_mul(self.settings.cycle_ns)
+    }
+
+    fn t_s(&self, tick: u64) -> f64 {
+        tick as f64 * self.dt
+    }
+
+    /// Plans a move issued by the program at virtual time `now_ns` and emits what became final.
+    pub fn push(&mut self, cmd: &MoveCommand, conc: bool, now_ns: u64, sink: &mut dyn MotionSink) -> Result<PushOutcome, MotionError> {
+        let now = self.tick_of(now_ns);
+        self.horizon = self.horizon.max(now);
+        let prev_fly_by = self.pending;
+        let share = if prev_fly_by || cmd.zone.is_fly_by() { CORNER_SHARE } else { 1.0 };
+        let planned = self.plan(cmd, share);
+        let mut seg = match planned {
+            Ok(seg) => seg,
+            Err(e) => {
+                // The robot stops on the previous point; the program may handle the error.
+                self.close_pending(false);
+                self.emit_final(sink);
+                return Err(e);
+            }
+        };
+        let start = if self.pending {
+            self.pending = false;
+            self.start_after_fly_by(&mut seg, now)
+        } else {
+            let idle = self.segs.back().map_or(0, Seg::end_tick);
+            now.max(idle)
+        };
+        seg.start = start;
+        seg.entry_min = self.entry_tick(&seg, None);
+        self.rest_q = JointVector::from_slice(seg.end_q()).unwrap_or(self.rest_q);
+        self.rest_tool = cmd.tool;
+        let stop = !cmd.zone.is_fly_by();
+        seg.stop = stop;
+        let end = seg.end_tick();
+        self.pending = !stop;
+        self.segs.push_back(seg);
+        self.emit_final(sink);
+        let continue_tick = if stop && !conc { end } else { start.max(now) };
+        Ok(PushOutcome {
+            continue_at_ns: self.ns_of(continue_tick).max(now_ns),
+            start_ns: self.ns_of(start),
+        })
+    }
+
+    /// The program needs the robot at rest (`fine` semantics for `WaitTime \InPos`, `CRobT` …):
+    /// a pending fly-by point becomes a stop point. Returns the time (ns) the robot is at rest.
+    pub fn sync(&mut self, now_ns: u64, sink: &mut dyn MotionSink) -> u64 {
+        let now = self.tick_of(now_ns);
+        self.horizon = self.horizon.max(now);
+        self.close_pending(false);
+        let rest = self.segs.back().map_or(0, Seg::end_tick).max(now);
+        self.horizon = self.horizon.max(rest);
+        self.emit_final(sink);
+        self.ns_of(rest).max(now_ns)
+    }
+
+    /// The program advanced to `now_ns` without a motion instruction (the robot keeps moving).
+    pub fn advance(&mut self, now_ns: u64, sink: &mut dyn MotionSink) {
+        self.horizon = self.horizon.max(self.tick_of(now_ns));
+        self.emit_final(sink);
+    }
+
+    /// The program ended at `now_ns`: finish the queued motion and emit everything.
+    /// Returns the time (ns) of the last sample.
+    pub fn finish(&mut self, now_ns: u64, sink: &mut dyn MotionSink) -> u64 {
+        let rest = self.sync(now_ns, sink);
+        let tick = self.tick_of(rest);
+        self.horizon = self.horizon.max(tick);
+        self.emit_until(tick + 1, sink);
+        self.ns_of(tick)
+    }
+
+    /// Turns a pending fly-by point into a stop point.
+    fn close_pending(&mut self, failure: bool) {
+        if self.pending {
+            self.pending = false;
+            if let Some(last) = self.segs.back_mut() {
+                last.stop = true;
+                last.corner_failure = failure;
+            }
+        }
+    }
+
+    /// Decides the corner between the pending fly-by segment and `next`; returns `next`'s start tick.
+    fn start_after_fly_by(&mut self, next: &mut Seg, now: u64) -> u64 {
+        let Some(a) = self.segs.back() else { return now };
+        let a_end = a.end_tick();
+        let entry = self.entry_tick(a, Some(next));
+        // The overlap may not reach into the successor's own outgoing corner.
+        let lo = (a.start + entry)
+            .max(a.start + a.in_corner_end + 1)
+            .max(a_end.saturating_sub(next.n / 2));
+        if lo >= a_end {
+            // The zone shrank to nothing: an exact stop, not a failure.
+            if let Some(a) = self.segs.back_mut() {
+                a.stop = true;
+            }
+            return now.max(a_end);
+        }
+        if now > lo {
+            // The program was blocked while the robot needed the next move: stop on the point.
+            self.close_pending(true);
+            return now.max(a_end);
+        }
+        // Find the earliest feasible overlap start by bisection; `a_end` (no overlap) always is.
+        let mut best: Option<(u64, Vec<f64>)> = None;
+        if let Some(q) = self.corner_samples(lo, next) {
+            best = Some((lo, q));
+        } else {
+            let (mut bad, mut good) = (lo, a_end);
+            while good - bad > 1 {
+                let mid = bad + (good - bad) / 2;
+                match self.corner_samples(mid, next) {
+                    Some(q) => {
+                        good = mid;
+                        best = Some((mid, q));
+                    }
+                    None => bad = mid,
+                }
+            }
+            if best.as_ref().is_some_and(|(t, _)| *t != good) {
+                best = self.corner_samples(good, next).map(|q| (good, q));
+            }
+        }
+        match best {
+            Some((t0, q)) if t0 < a_end => {
+                next.in_corner_end = a_end - t0;
+                if let Some(a) = self.segs.back_mut() {
+                    a.corner = Some(Corner { start: t0, q });
+                }
+                t0
+            }
+            _ => {
+                if let Some(a) = self.segs.back_mut() {
+                    a.stop = true;
+                }
+                now.max(a_end)
+            }
+        }
+    }
+
+    /// The blended samples for an overlap starting at global tick `t0`, or `None` when a sample
+    /// would leave the zone sphere or a joint limit.
+    fn corner_samples(&mut self, t0: u64, b: &Seg) -> Option<Vec<f64>> {
+        let a = self.segs.back()?;
+        let dof = self.dof;
+        let a_end = a.end_tick();
+        let p = a.end_tcp;
+        let q_p = a.end_q();
+        let radius = self.zone_radius(a, b);
+        let cartesian = a.is_cartesian() && b.is_cartesian() && a.tool == b.tool;
+        let count = (a_end - t0 + 1) as usize;
+        let mut out = Vec::with_capacity(count * dof);
+        let mut prev = JointVector::from_slice(a.q_at(t0.saturating_sub(1).saturating_sub(a.start))).unwrap_or(self.rest_q);
+        let base = self.settings.base_in_world;
+        for i in 0..count {
+            let g = t0 + i as u64;
+            let qa = a.q_at(g - a.start);
+            let qb = b.q_at(i as u64);
+            if cartesian {
+                let (ta, tb) = (a.tcp[(g - a.start).min(a.n) as usize], b.tcp[i.min(b.n as usize)]);
+                let pos = ta.translation + tb.translation - p.translation;
+                if (pos - p.translation).norm() > radius + 1e-12 {
+                    return None;
+                }
+                let rot = ta.rotation * p.rotation.inverse() * tb.rotation;
+                let tcp = Pose::new(pos, rot);
+                let flange = base.inverse_compose(&tcp).compose(&b.tool.inverse());
+                let q = self
+                    .robot
+                    .ik(&flange, &IkRequest {
+                        conf: None,
+                        seed: Some(&prev[..]),
+                    })
+                    .ok()?;
+                out.extend_from_slice(&q);
+                prev = q;
+            } else {
+                let mut q = JointVector::zeros(dof);
+                for j in 0..dof {
+                    q[j] = qa[j] + qb[j] - q_p[j];
+                }
+                let flange = self.robot.fk(&q).ok()?;
+                let tcp = base.compose(&flange).compose(&b.tool);
+                if (tcp.translation - p.translation).norm() > radius + 1e-12 {
+                    return None;
+                }
+                out.extend_from_slice(&q);
+            }
+        }
+        // Check the blended samples with three samples of context on either side.
+        let mut scratch = std::mem::take(&mut self.scratch);
+        scratch.clear();
+        for back in (1..=3u64).rev() {
+            scratch.extend_from_slice(a.q_at((t0 - a.start).saturating_sub(back)));
+        }
+        scratch.extend_from_slice(&out);
+        for fwd in 1..=3u64 {
+            scratch.extend_from_slice(b.q_at(count as u64 - 1 + fwd));
+        }
+        let axes = &self.robot.axes;
+        let within = scratch.chunks_exact(dof).all(|chunk| {
+            chunk
+                .iter()
+                .zip(axes)
+                .all(|(v, ax)| *v >= ax.min - 1e-12 && *v <= ax.max + 1e-12)
+        });
+        let r = limit_ratios(&scratch, dof, self.dt, axes, 1.0, 1.0);
+        self.scratch = scratch;
+        (within && r.iter().all(|x| *x <= 1.0)).then_some(out)
+    }
+
+    /// The zone radius of the corner between `a` and `b`: `pzone_tcp`, at most half of either move.
+    fn zone_radius(&self, a: &Seg, b: &Seg) -> f64 {
+        a.zone
+            .pzone_tcp_m
+            .min(0.5 * a.straight_length_m())
+            .min(0.5 * b.straight_length_m())
+    }
+
+    /// The local tick of `a` from which all remaining samples lie inside the zone (position and
+    /// orientation). Without a successor the zone is only limited by `a` itself (the earliest entry).
+    fn entry_tick(&self, a: &Seg, b: Option<&Seg>) -> u64 {
+        if !a.zone.is_fly_by() {
+            return a.n;
+        }
+        let mut radius = a.zone.pzone_tcp_m.min(0.5 * a.straight_length_m());
+        let theta_a = a.reorientation_rad();
+        let mut ori = a.zone.zone_ori_rad.min(0.5 * theta_a);
+        if let Some(b) = b {
+            radius = radius.min(0.5 * b.straight_length_m());
+            let theta_b = b.reorientation_rad();
+            if theta_b > MIN_ANGLE_RAD {
+                ori = ori.min(0.5 * theta_b);
+            }
+        }
+        if radius <= MIN_LENGTH_M {
+            return a.n;
+        }
+        let p = a.end_tcp;
+        let base = self.settings.base_in_world;
+        let mut entry = a.n;
+        let lowest = a.in_corner_end;
+        let mut k = a.n;
+        while k > lowest {
+            let tcp = match a.kind {
+                SegKind::Cartesian(_) => a.tcp[(k - 1) as usize],
+                SegKind::Joint => match self.robot.fk(a.q_at(k - 1)) {
+                    Ok(f) => base.compose(&f).compose(&a.tool),
+                    Err(_) => break,
+                },
+            };
+            let inside_pos = (tcp.translation - p.translation).norm() <= radius;
+            let inside_ori = theta_a <= MIN_ANGLE_RAD || angle_between(&tcp.rotation, &p.rotation) <= ori;
+            if !(inside_pos && inside_ori) {
+                break;
+            }
+            k -= 1;
+            entry = k;
+        }
+        entry
+    }
+
+    /// Plans `cmd` from the current end of the planned motion, on its own (rest to rest).
+    fn plan(&mut self, cmd: &MoveCommand, share: f64) -> Result<Seg, MotionError> {
+        validate(cmd)?;
+        let q0 = self.rest_q;
+        let base = self.settings.base_in_world;
+        let flange0 = self.robot.fk(&q0).map_err(MotionError::Kinematics)?;
+        let start_tcp = base.compose(&flange0).compose(&cmd.tool);
+        match cmd.kind {
+            MoveKind::AbsJoint(target) => {
+                if target.len() != self.dof {
+                    return Err(MotionError::AxisCount {
+                        expected: self.dof,
+                        got: target.len(),
+                    });
+                }
+                for (j, (v, ax)) in target.iter().zip(&self.robot.axes).enumerate() {
+                    if *v < ax.min || *v > ax.max {
+                        return Err(MotionError::JointLimit {
+                            joint: j,
+                            value: *v,
+                            min: ax.min,
+                            max: ax.max,
+                        });
+                    }
+                }
+                self.plan_joint(cmd, &q0, &target, start_tcp, share)
+            }
+            MoveKind::Joint(target) => {
+                let world = cmd.wobj.object_in_world().compose(&target.pose);
+                let q1 = self.solve_target(&world, &cmd.tool, &target, self.modes.conf_j, &q0)?;
+                self.plan_joint(cmd, &q0, &q1, start_tcp, share)
+            }
+            MoveKind::Linear(target) => {
+                let world = cmd.wobj.object_in_world().compose(&target.pose);
+                self.plan_cartesian(cmd, CartPath::line(start_tcp, world), &target, share)
+            }
+            MoveKind::Circular { via, to } => {
+                let obj = cmd.wobj.object_in_world();
+                let world = obj.compose(&to.pose);
+                let via_world = obj.compose(&via);
+                let path = CartPath::circle(start_tcp, via_world, world)?;
+                self.plan_cartesian(cmd, path, &to, share)
+            }
+        }
+    }
+
+    /// Joint values for a Cartesian target (MoveJ): the programmed configuration under `ConfJ \On`
+    /// (nearest to the current joints among its solutions), the nearest solution otherwise.
+    fn solve_target(&self, tcp_world: &Pose, tool: &Pose, target: &CartTarget, conf_on: bool, seed: &[f64]) -> Result<JointVector, MotionError> {
+        let flange = self.settings.base_in_world.inverse_compose(tcp_world).compose(&tool.inverse());
+        let analytic = !matches!(self.robot.solver, IkSolver::Numerical);
+        let conf = (conf_on && analytic).then_some(target.conf);
+        let pos = tcp_world.position_mm().map(|v| v * 1e-3);
+        let request = IkRequest { conf, seed: Some(seed) };
+        match self.robot.ik(&flange, &request) {
+            Ok(q) => Ok(q),
+            Err(crate::kinematics::KinematicsError::NoSolutionForConf { .. }) if conf.is_some() => {
+                // The quadrants cf1/cf4/cf6 tolerate one quadrant of rounding at a boundary.
+                let all = self
+                    .robot
+                    .ik_all(&flange, &IkRequest { conf: None, seed: Some(seed) })
+                    .map_err(|e| MotionError::from_ik(e, pos))?;
+                all.into_iter()
+                    .find(|q| self.robot.conf(q).is_some_and(|c| conf_close(&c, &target.conf)))
+                    .ok_or(MotionError::NoSolutionForConf { conf: target.conf })
+            }
+            Err(e) => Err(MotionError::from_ik(e, pos)),
+        }
+    }
+
+    /// The TCP speed and reorientation speed after `VelSet`.
+    fn speeds(&self, cmd: &MoveCommand) -> (f64, f64) {
+        let ovr = self.modes.vel_override_pct / 100.0;
+        let v = (cmd.speed.v_tcp_m_s * ovr).min(self.modes.vel_max_m_s).min(self.robot.max_tcp_speed_m_s);
+        (v, cmd.speed.v_ori_rad_s * ovr)
+    }
+
+    fn plan_joint(&mut self, cmd: &MoveCommand, q0: &[f64], q1: &[f64], start_tcp: Pose, share: f64) -> Result<Seg, MotionError> {
+        let dof = self.dof;
+        let base = self.settings.base_in_world;
+        let flange1 = self.robot.fk(q1).map_err(MotionError::Kinematics)?;
+        let end_tcp = base.compose(&flange1).compose(&cmd.tool);
+        let (v_tcp, v_ori) = self.speeds(cmd);
+        let acc = self.modes.acc_pct / 100.0 * share * PLAN_MARGIN;
+        let jerk = self.modes.ramp_pct / 100.0 * share * PLAN_MARGIN;
+        let ovr = (self.modes.vel_override_pct / 100.0).min(1.0);
+        let mut input = Input::new(dof);
+        for j in 0..dof {
+            let ax = &self.robot.axes[j];
+            input.current_position[j] = q0[j];
+            input.target_position[j] = q1[j];
+            input.max_velocity[j] = ax.velocity * ovr * PLAN_MARGIN;
+            input.max_acceleration[j] = ax.acceleration * acc;
+            input.max_jerk[j] = ax.jerk * jerk;
+        }
+        input.synchronization = self.settings.ptp_sync.otg();
+        // The TCP speed of a joint move: at least the time the TCP needs on the straight line.
+        let dist = (end_tcp.translation - start_tcp.translation).norm();
+        let angle = angle_between(&start_tcp.rotation, &end_tcp.rotation);
+        let mut t_min = dist / v_tcp;
+        if v_ori > 0.0 {
+            t_min = t_min.max(angle / v_ori);
+        }
+        if let Some(t) = cmd.time_s {
+            t_min = t;
+        }
+        input.minimum_duration = (t_min > 0.0).then_some(t_min);
+        let moving = q0.iter().zip(q1).any(|(a, b)| (a - b).abs() > 1e-12);
+        let (duration, n) = if moving {
+            self.otg.calculate(&input, &mut self.traj)?;
+            let d = self.traj.duration();
+            (d, ticks(d, self.dt))
+        } else {
+            (0.0, 0)
+        };
+        let mut q = Vec::with_capacity((n as usize + 1) * dof);
+        for k in 0..n {
+            self.traj.at_time_into(k as f64 * self.dt, &mut self.otg_buf);
+            q.extend(self.otg_buf.iter().map(|s| s.position));
+        }
+        q.extend_from_slice(q1);
+        Ok(Seg {
+            id: cmd.id,
+            kind: SegKind::Joint,
+            dof,
+            start: 0,
+            n,
+            q,
+            tcp: Vec::new(),
+            duration_s: duration,
+            tool: cmd.tool,
+            zone: cmd.zone,
+            stop: true,
+            corner: None,
+            entry_min: n,
+            in_corner_end: 0,
+            start_tcp,
+            end_tcp,
+            corner_failure: false,
+        })
+    }
+
+    fn plan_cartesian(&mut self, cmd: &MoveCommand, path: CartPath, target: &CartTarget, share: f64) -> Result<Seg, MotionError> {
+        let dof = self.dof;
+        let length = path.length_m();
+        let theta = path.reorientation_rad();
+        let q0 = self.rest_q;
+        // Joint values along the path, chained nearest to the previous, for the speed law.
+        let n_plan = ((length / 0.002).max(theta / 0.5f64.to_radians()).ceil() as usize).clamp(16, 400);
+        let mut chain = Vec::with_capacity((n_plan + 1) * dof);
+        chain.extend_from_slice(&q0);
+        let mut prev = q0;
+        let opw = matches!(self.robot.solver, IkSolver::Opw(_));
+        for i in 1..=n_plan {
+            let u = i as f64 / n_plan as f64;
+            let q = self.ik_along(&path, u, &cmd.tool, &prev)?;
+            if prev.iter().zip(q.iter()).any(|(a, b)| (a - b).abs() > BRANCH_JUMP_RAD) {
+                return Err(MotionError::ConfigurationChange {
+                    programmed: self.robot.conf(&prev).unwrap_or([0; 4]),
+                    reached: self.robot.conf(&q).unwrap_or([0; 4]),
+                });
+            }
+            if opw && !self.modes.sing_area_wrist && dof == 6 && prev[4] * q[4] < 0.0 {
+                return Err(MotionError::Singularity {
+                    axis5_rad: q[4],
+                    fraction: u,
+                });
+            }
+            chain.extend_from_slice(&q);
+            prev = q;
+        }
+        if self.modes.conf_l && opw {
+            let reached = self.robot.conf(&prev).unwrap_or(target.conf);
+            if !conf_close(&reached, &target.conf) {
+                return Err(MotionError::ConfigurationChange {
+                    programmed: target.conf,
+                    reached,
+                });
+            }
+        }
+        // Path-parameter limits from the joint limits (derivatives of q with respect to u).
+        let h = 1.0 / n_plan as f64;
+        let mut d = vec![[0.0f64; 3]; dof];
+        for j in 0..dof {
+            let at = |k: usize| chain[k * dof + j];
+            for k in 1..=n_plan {
+                d[j][0] = d[j][0].max((at(k) - at(k - 1)).abs() / h);
+                if k >= 2 {
+                    d[j][1] = d[j][1].max((at(k) - 2.0 * at(k - 1) + at(k - 2)).abs() / (h * h));
+                }
+                if k >= 3 {
+                    d[j][2] = d[j][2].max((at(k) - 3.0 * at(k - 1) + 3.0 * at(k - 2) - at(k - 3)).abs() / (h * h * h));
+                }
+            }
+        }
+        let (v_tcp, v_ori) = self.speeds(cmd);
+        let mut v_u = f64::INFINITY;
+        if length > MIN_LENGTH_M {
+            v_u = v_u.min(v_tcp / length);
+        }
+        if theta > MIN_ANGLE_RAD && v_ori > 0.0 {
+            v_u = v_u.min(v_ori / theta);
+        }
+        let acc_scale = self.modes.acc_pct / 100.0 * share * PLAN_MARGIN;
+        let jerk_scale = self.modes.ramp_pct / 100.0 * share * PLAN_MARGIN;
+        let limits: Vec<[f64; 3]> = self
+            .robot
+            .axes
+            .iter()
+            .map(|ax| [ax.velocity * PLAN_MARGIN, ax.acceleration * acc_scale, ax.jerk * jerk_scale])
+            .collect();
+        let margin = 1.15;
+        for j in 0..dof {
+            let [d1, d2, d3] = d[j].map(|x| x * margin);
+            let [vl, al, jl] = limits[j];
+            if d1 > 0.0 {
+                v_u = v_u.min(vl / d1);
+            }
+            if d2 > 0.0 {
+                v_u = v_u.min((0.5 * al / d2).sqrt());
+            }
+            if d3 > 0.0 {
+                v_u = v_u.min((0.25 * jl / d3).cbrt());
+            }
+        }
+        let mut a_u = f64::INFINITY;
+        for j in 0..dof {
+            let [d1, d2, _] = d[j].map(|x| x * margin);
+            let [_, al, jl] = limits[j];
+            if d1 > 0.0 {
+                a_u = a_u.min((al - d2 * v_u * v_u) / d1);
+            }
+            if d2 > 0.0 {
+                a_u = a_u.min(0.25 * jl / (3.0 * d2 * v_u));
+            }
+        }
+        let mut j_u = f64::INFINITY;
+        for j in 0..dof {
+            let [d1, d2, d3] = d[j].map(|x| x * margin);
+            let [_, _, jl] = limits[j];
+            if d1 > 0.0 {
+                j_u = j_u.min((jl - d3 * v_u.powi(3) - 3.0 * d2 * v_u * a_u) / d1);
+            }
+        }
+        if !v_u.is_finite() {
+            // Neither the position nor the orientation changes: nothing to move.
+            return Ok(self.cart_seg(cmd, path, vec![0.0], share));
+        }
+        if !a_u.is_finite() {
+            a_u = 1e3 * v_u;
+        }
+        if !j_u.is_finite() {
+            j_u = 1e3 * a_u;
+        }
+        // Plan, sample, check against the limits on the grid; slow down uniformly if needed.
+        let mut scale = 1.0f64;
+        for _ in 0..6 {
+            let limits_u = DofLimits::symmetric(v_u / scale, a_u / (scale * scale), j_u / scale.powi(3));
+            let profile = match cmd.time_s {
+                Some(t) => otg::with_duration(DofState::at(0.0), DofState::at(1.0), limits_u, t)?,
+                None => otg::time_optimal(DofState::at(0.0), DofState::at(1.0), limits_u)?,
+            };
+            let duration = profile.duration();
+            let n = ticks(duration, self.dt);
+            let mut us = Vec::with_capacity(n as usize + 1);
+            for k in 0..n {
+                us.push(profile.at_time(k as f64 * self.dt).position.clamp(0.0, 1.0));
+            }
+            us.push(1.0);
+            let mut seg = self.cart_seg(cmd, path, us, share);
+            seg.duration_s = duration;
+            self.sample_cartesian(&mut seg, &path, &cmd.tool)?;
+            self.scratch.clear();
+            pad(&mut self.scratch, seg.q_at(0), 3);
+            self.scratch.extend_from_slice(&seg.q);
+            pad(&mut self.scratch, seg.end_q(), 3);
+            let acc_check = self.modes.acc_pct.min(100.0) / 100.0 * share;
+            let jerk_check = self.modes.ramp_pct.min(100.0) / 100.0 * share;
+            let r = limit_ratios(&self.scratch, dof, self.dt, &self.robot.axes, acc_check, jerk_check);
+            let worst = r[0].max(r[1].sqrt()).max(r[2].cbrt());
+            if worst <= 1.0 {
+                return Ok(seg);
+            }
+            scale *= worst * 1.02;
+        }
+        Err(MotionError::Unreachable {
+            position_m: [path.end().translation.x, path.end().translation.y, path.end().translation.z],
+            reason: "the path cannot be followed within the joint limits".to_string(),
+        })
+    }
+
+    /// A Cartesian segment whose `tcp` holds the path poses for the parameters `us` (joints follow).
+    fn cart_seg(&self, cmd: &MoveCommand, path: CartPath, us: Vec<f64>, _share: f64) -> Seg {
+        let tcp: Vec<Pose> = us.iter().map(|u| path.at(*u)).collect();
+        let n = (tcp.len() - 1) as u64;
+        let mut q = Vec::with_capacity(tcp.len() * self.dof);
+        q.extend_from_slice(&self.rest_q);
+        Seg {
+            id: cmd.id,
+            kind: SegKind::Cartesian(path),
+            dof: self.dof,
+            start: 0,
+            n,
+            q,
+            tcp,
+            duration_s: 0.0,
+            tool: cmd.tool,
+            zone: cmd.zone,
+            stop: true,
+            corner: None,
+            entry_min: n,
+            in_corner_end: 0,
+            start_tcp: path.start(),
+            end_tcp: path.end(),
+            corner_failure: false,
+        }
+    }
+
+    /// Fills the joint samples of a Cartesian segment from its TCP poses (IK nearest to the previous).
+    fn sample_cartesian(&self, seg: &mut Seg, _path: &CartPath, tool: &Pose) -> Result<(), MotionError> {
+        let base = self.settings.base_in_world;
+        let tool_inv = tool.inverse();
+        seg.q.truncate(self.dof);
+        let mut prev = self.rest_q;
+        for k in 1..seg.tcp.len() {
+            let tcp = seg.tcp[k];
+            let flange = base.inverse_compose(&tcp).compose(&tool_inv);
+            let q = self
+                .robot
+                .ik(&flange, &IkRequest {
+                    conf: None,
+                    seed: Some(&prev[..]),
+                })
+                .map_err(|e| MotionError::from_ik(e, [tcp.translation.x, tcp.translation.y, tcp.translation.z]))?;
+            seg.q.extend_from_slice(&q);
+            prev = q;
+        }
+        Ok(())
+    }
+
+    fn ik_along(&self, path: &CartPath, u: f64, tool: &Pose, seed: &[f64]) -> Result<JointVector, MotionError> {
+        let tcp = path.at(u);
+        let flange = self.settings.base_in_world.inverse_compose(&tcp).compose(&tool.inverse());
+        self.robot
+            .ik(&flange, &IkRequest {
+                conf: None,
+                seed: Some(seed),
+            })
+            .map_err(|e| MotionError::from_ik(e, [tcp.translation.x, tcp.translation.y, tcp.translation.z]))
+    }
+
+    /// The first tick that may still change: everything before it is final.
+    fn frontier(&self) -> u64 {
+        match self.segs.back() {
+            None => self.horizon,
+            Some(last) if self.pending => last.start + last.entry_min,
+            // A following move may start on the end tick itself, so that tick stays open.
+            Some(last) => last.end_tick().max(self.horizon),
+        }
+    }
+
+    fn emit_final(&mut self, sink: &mut dyn MotionSink) {
+        let f = self.frontier();
+        self.emit_until(f, sink);
+    }
+
+    /// Emits the samples of the ticks `emitted .. until`.
+    fn emit_until(&mut self, until: u64, sink: &mut dyn MotionSink) {
+        let base = self.settings.base_in_world;
+        let mut q = JointVector::zeros(self.dof);
+        while self.emitted < until {
+            let k = self.emitted;
+            while self.segs.len() >= 2 && k > self.segs[0].end_tick() && self.segs[1].start <= k {
+                self.segs.pop_front();
+            }
+            let mut tool = self.rest_tool;
+            match self.segs.front() {
+                None => q.copy_from_slice(&self.rest_q),
+                Some(a) => {
+                    tool = a.tool;
+                    let next = self.segs.get(1);
+                    if let Some(b) = next
+                        && k >= b.start
+                    {
+                        tool = b.tool;
+                    }
+                    let src: &[f64] = match &a.corner {
+                        Some(c) if k >= c.start && k <= a.end_tick() => {
+                            let i = (k - c.start) as usize * self.dof;
+                            &c.q[i..i + self.dof]
+                        }
+                        _ if k < a.start => a.q_at(0),
+                        _ => a.q_at(k - a.start),
+                    };
+                    q.copy_from_slice(src);
+                    // Events on this tick, in time order: the end of `a`, then the start of its successor.
+                    let t_s = self.t_s(k);
+                    if k == a.start {
+                        sink.event(&MotionEvent {
+                            t_s,
+                            id: a.id,
+                            kind: MotionEventKind::MoveStart,
+                        });
+                    }
+                    if let Some(c) = &a.corner
+                        && k == c.start
+                    {
+                        sink.event(&MotionEvent {
+                            t_s,
+                            id: a.id,
+                            kind: MotionEventKind::ZoneEntered,
+                        });
+                    }
+                    if a.corner_failure && k == a.start + a.entry_min {
+                        sink.event(&MotionEvent {
+                            t_s,
+                            id: a.id,
+                            kind: MotionEventKind::CornerPathFailure,
+                        });
+                    }
+                    if k == a.end_tick() {
+                        if a.stop {
+                            sink.event(&MotionEvent {
+                                t_s,
+                                id: a.id,
+                                kind: MotionEventKind::FinePointReached,
+                            });
+                        }
+                        sink.event(&MotionEvent {
+                            t_s,
+                            id: a.id,
+                            kind: MotionEventKind::MoveEnd,
+                        });
+                    }
+                    if let Some(b) = next
+                        && k == b.start
+                    {
+                        sink.event(&MotionEvent {
+                            t_s,
+                            id: b.id,
+                            kind: MotionEventKind::MoveStart,
+                        });
+                    }
+                }
+            }
+            let flange = self.robot.fk(&q).unwrap_or(Pose::IDENTITY);
+            let tcp = base.compose(&flange).compose(&tool);
+            let speed = self.last_tcp.map_or(0.0, |p| (tcp.translation - p).norm() / self.dt);
+            self.last_tcp = Some(tcp.translation);
+            sink.sample(&MotionSample {
+                t_s: self.t_s(k),
+                q,
+                tcp,
+                tcp_speed_m_s: speed,
+            });
+            self.emitted += 1;
+        }
+    }
+}
+
+/// The number of whole cycles covering `duration_s`.
+fn ticks(duration_s: f64, dt: f64) -> u64 {
+    if duration_s <= 0.0 || !duration_s.is_finite() {
+        return 0;
+    }
+    (duration_s / dt - 1e-9).ceil().max(0.0) as u64
+}
+
+/// Configuration equality with one quadrant of tolerance on cf1, cf4 and cf6.
+fn conf_close(a: &[i32; 4], b: &[i32; 4]) -> bool {
+    a[3] == b[3] && (0..3).all(|i| (a[i] - b[i]).abs() <= 1)
+}
+
+fn validate(cmd: &MoveCommand) -> Result<(), MotionError> {
+    let check = |what: &'static str, v: f64, positive: bool| {
+        if !v.is_finite() || v < 0.0 || (positive && v == 0.0) {
+            Err(MotionError::InvalidArgument { what, value: v })
+        } else {
+            Ok(())
+        }
+    };
+    check("TCP speed (v_tcp)", cmd.speed.v_tcp_m_s, true)?;
+    check("reorientation speed (v_ori)", cmd.speed.v_ori_rad_s, true)?;
+    check("zone radius (pzone_tcp)", cmd.zone.pzone_tcp_m, false)?;
+    check("zone angle (zone_ori)", cmd.zone.zone_ori_rad, false)?;
+    if let Some(t) = cmd.time_s {
+        check("move time (\\T)", t, true)?;
+    }
+    Ok(())
+}

@@ -1,0 +1,301 @@
+//! Planner checks on the default robot (IRB 120) and the UR5: limits never exceeded, exact lines
+//! and circles outside zones, corner paths inside their zone spheres, fine points reached, and the
+//! programmed TCP speed on a long MoveL plateau.
+//!
+//! Each case is a list of moves in `tests/fixtures/motion/*.moves` (one move per line, see
+//! `parse_moves`); `check()` plans it and runs every check on the samples.
+
+use std::path::Path;
+
+use nalgebra::{UnitQuaternion, Vector3};
+use rapidvc::kinematics::{JointVector, Pose, WorkObject};
+use rapidvc::motion::{
+    CartPath, CartTarget, MotionEventKind, MotionSettings, MoveCommand, MoveKind, Planner, PtpSync, Recording, SpeedData,
+    ZoneData,
+};
+use rapidvc::robot::{self, RobotModel};
+
+/// One planned move as the checks see it.
+struct Planned {
+    cmd: MoveCommand,
+    /// The ideal TCP path in world (Cartesian moves), from the robot's position when it was issued.
+    path: Option<CartPath>,
+    end_world: Vector3<f64>,
+}
+
+/// Parses a move list: `robot NAME`, `start j1 … jN` (degrees), `sync synchronous|asynchronous|phase`,
+/// then moves `L|J x y z q1 q2 q3 q4 v zone`, `C vx vy vz x y z q1 q2 q3 q4 v zone`,
+/// `A j1 … jN v zone` (mm, degrees, mm/s; zone `fine` or a radius in mm). `#` starts a comment.
+fn parse_moves(text: &str) -> (RobotModel, Vec<f64>, PtpSync, Vec<MoveCommand>) {
+    let mut robot = robot::default_robot();
+    let mut start = vec![0.0, 0.0, 0.0, 0.0, 90f64.to_radians(), 0.0];
+    let mut sync = PtpSync::Synchronous;
+    let mut moves = Vec::new();
+    for (line_no, line) in text.lines().enumerate() {
+        let line = line.split('#').next().unwrap_or("").trim();
+        if line.is_empty() {
+            continue;
+        }
+        let words: Vec<&str> = line.split_whitespace().collect();
+        let nums = |from: usize| -> Vec<f64> {
+            words[from..]
+                .iter()
+                .filter_map(|w| w.parse::<f64>().ok())
+                .collect()
+        };
+        let zone = |w: &str| {
+            if w == "fine" { ZoneData::FINE } else { ZoneData::z(w.trim_start_matches('z').parse().expect("zone radius")) }
+        };
+        let cart = |v: &[f64]| CartTarget {
+            pose: Pose::from_mm_wxyz([v[0], v[1], v[2]], [v[3], v[4], v[5], v[6]]).expect("pose"),
+            conf: [0, 0, 0, 0],
+        };
+        let last = *words.last().expect("zone");
+        let id = moves.len() as u32;
+        let mk = |kind: MoveKind, v_mm_s: f64| MoveCommand {
+            kind,
+            speed: SpeedData::from_rapid(v_mm_s, 500.0),
+            time_s: None,
+            zone: zone(last),
+            tool: Pose::IDENTITY,
+            wobj: WorkObject::WOBJ0,
+            id,
+        };
+        match words[0] {
+            "robot" => {
+                robot = robot::builtin(words[1]).expect("robot");
+                start = robot.home.to_vec();
+            }
+            "start" => start = nums(1).iter().map(|d| d.to_radians()).collect(),
+            "sync" => sync = PtpSync::parse(words[1]).expect("sync"),
+            "L" | "J" => {
+                let v = nums(1);
+                let kind = if words[0] == "L" { MoveKind::Linear(cart(&v)) } else { MoveKind::Joint(cart(&v)) };
+                moves.push(mk(kind, v[7]));
+            }
+            "C" => {
+                let v = nums(1);
+                // The circle point carries the target's orientation, as taught points usually do.
+                let via = Pose::from_mm_wxyz([v[0], v[1], v[2]], [v[6], v[7], v[8], v[9]]).expect("via");
+                moves.push(mk(MoveKind::Circular { via, to: cart(&v[3..]) }, v[10]));
+            }
+            "A" => {
+                let v = nums(1);
+                let n = robot.dof();
+                let q: Vec<f64> = v[..n].iter().map(|d| d.to_radians()).collect();
+                moves.push(mk(MoveKind::AbsJoint(JointVector::from_slice(&q).expect("joints")), v[n]));
+            }
+            other => panic!("line {}: unknown word `{other}`", line_no + 1),
+        }
+    }
+    (robot, start, sync, moves)
+}
+
+/// Plans a move list with ConfL/ConfJ off (the fixtures do not carry confdata) and returns the run.
+fn plan(robot: RobotModel, start: &[f64], sync: PtpSync, moves: &[MoveCommand]) -> (Recording, Vec<Planned>, RobotModel) {
+    let settings = MotionSettings {
+        ptp_sync: sync,
+        ..MotionSettings::default()
+    };
+    let mut planner = Planner::new(robot.clone(), settings, start).expect("planner");
+    planner.modes.conf_j = false;
+    planner.modes.conf_l = false;
+    let mut rec = Recording::default();
+    let mut planned = Vec::new();
+    for cmd in moves {
+        let from = planner.planned_end_tcp(&cmd.tool);
+        let path = match cmd.kind {
+            MoveKind::Linear(t) => Some(CartPath::line(from, t.pose)),
+            MoveKind::Circular { via, to } => Some(CartPath::circle(from, via, to.pose).expect("circle")),
+            _ => None,
+        };
+        planner.push(cmd, false, 0, &mut rec).expect("move plans");
+        let end_world = planner.planned_end_tcp(&cmd.tool).translation;
+        planned.push(Planned { cmd: *cmd, path, end_world });
+    }
+    planner.finish(0, &mut rec);
+    (rec, planned, robot)
+}
+
+/// Runs every check on one fixture. Tolerances: 0.01 mm on lines and circles, 1e-6 mm on fine
+/// points, 0.5 % on the plateau speed, the sidecar limits on every finite difference.
+fn check(name: &str) {
+    let file = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/motion").join(format!("{name}.moves"));
+    let text = std::fs::read_to_string(&file).expect("fixture");
+    let (robot, start, sync, moves) = parse_moves(&text);
+    let (rec, planned, robot) = plan(robot, &start, sync, &moves);
+    let dt = MotionSettings::default().cycle_s();
+    let s = &rec.samples;
+    assert!(s.len() > 10, "{name}: too few samples");
+    // Strictly increasing time on the cycle grid.
+    for w in s.windows(2) {
+        assert!(w[1].t_s > w[0].t_s, "{name}: time not increasing");
+        assert!((w[1].t_s - w[0].t_s - dt).abs() < 1e-12, "{name}: sample off the grid");
+    }
+    check_limits(name, &robot, &rec, dt);
+    // Per move: the time window in which it runs alone (outside corners).
+    let ev = |id: u32, kind: MotionEventKind| rec.events.iter().find(|e| e.id == id && e.kind == kind).map(|e| e.t_s);
+    for (i, p) in planned.iter().enumerate() {
+        let id = i as u32;
+        let start_t = ev(id, MotionEventKind::MoveStart).expect("start event");
+        let end_t = ev(id, MotionEventKind::MoveEnd).expect("end event");
+        // The move runs alone after the previous corner ends and before its own zone is entered.
+        let alone_from = if i > 0 { ev(id - 1, MotionEventKind::MoveEnd).unwrap_or(start_t) } else { start_t };
+        let alone_to = ev(id, MotionEventKind::ZoneEntered).unwrap_or(end_t);
+        if let Some(path) = &p.path {
+            let limit_m = if matches!(path, CartPath::Line { .. }) { 1e-5 } else { 1e-5 };
+            for smp in s.iter().filter(|x| x.t_s >= alone_from - 1e-9 && x.t_s <= alone_to + 1e-9) {
+                let d = path.distance_from_path_m(&smp.tcp.translation);
+                assert!(d < limit_m, "{name}: move {i} leaves its path by {:.6} mm at t = {:.3}", d * 1e3, smp.t_s);
+            }
+        }
+        if p.cmd.zone.fine {
+            let reached = s.iter().find(|x| (x.t_s - end_t).abs() < 1e-9).expect("sample at the end");
+            let d = (reached.tcp.translation - p.end_world).norm();
+            assert!(d < 1e-9, "{name}: fine point {i} missed by {:.3e} mm", d * 1e3);
+            assert!(rec.events.iter().any(|e| e.id == id && e.kind == MotionEventKind::FinePointReached));
+        }
+        if let Some(zone_t) = ev(id, MotionEventKind::ZoneEntered) {
+            // The corner path: from the zone entry to the end of the move, inside the sphere.
+            let next_len = planned.get(i + 1).map_or(f64::INFINITY, |n| (n.end_world - p.end_world).norm());
+            let prev_end = if i > 0 { planned[i - 1].end_world } else { s[0].tcp.translation };
+            let radius = p.cmd.zone.pzone_tcp_m.min(0.5 * (p.end_world - prev_end).norm()).min(0.5 * next_len);
+            for smp in s.iter().filter(|x| x.t_s >= zone_t - 1e-9 && x.t_s <= end_t + 1e-9) {
+                let d = (smp.tcp.translation - p.end_world).norm();
+                assert!(d <= radius + 1e-9, "{name}: corner {i} leaves its zone: {:.4} mm > {:.4} mm", d * 1e3, radius * 1e3);
+            }
+        }
+    }
+}
+
+/// No sample exceeds a joint position, velocity, acceleration or jerk limit of the sidecar.
+fn check_limits(name: &str, robot: &RobotModel, rec: &Recording, dt: f64) {
+    let s = &rec.samples;
+    for (j, ax) in robot.axes.iter().enumerate() {
+        let q: Vec<f64> = s.iter().map(|x| x.q[j]).collect();
+        for (k, v) in q.iter().enumerate() {
+            assert!(*v >= ax.min - 1e-9 && *v <= ax.max + 1e-9, "{name}: joint {} at {v} outside its range (sample {k})", j + 1);
+        }
+        let tol = 1.0 + 1e-6;
+        for k in 1..q.len() {
+            let v = (q[k] - q[k - 1]) / dt;
+            assert!(v.abs() <= ax.velocity * tol, "{name}: joint {} velocity {v} > {} at t = {}", j + 1, ax.velocity, s[k].t_s);
+            if k >= 2 {
+                let a = (q[k] - 2.0 * q[k - 1] + q[k - 2]) / (dt * dt);
+                assert!(a.abs() <= ax.acceleration * tol, "{name}: joint {} acceleration {a} > {} at t = {}", j + 1, ax.acceleration, s[k].t_s);
+            }
+            if k >= 3 {
+                let jk = (q[k] - 3.0 * q[k - 1] + 3.0 * q[k - 2] - q[k - 3]) / (dt * dt * dt);
+                assert!(jk.abs() <= ax.jerk * tol, "{name}: joint {} jerk {jk} > {} at t = {}", j + 1, ax.jerk, s[k].t_s);
+            }
+        }
+    }
+}
+
+/// The TCP speed on the plateau of a long MoveL equals the programmed speed within 0.5 %.
+fn check_plateau(name: &str, v_mm_s: f64) {
+    let file = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/motion").join(format!("{name}.moves"));
+    let (robot, start, sync, moves) = parse_moves(&std::fs::read_to_string(file).expect("fixture"));
+    let (rec, _, _) = plan(robot, &start, sync, &moves);
+    // The last move of the fixture is the long line.
+    let id = moves.len() as u32 - 1;
+    let window = |kind| rec.events.iter().find(|e| e.id == id && e.kind == kind).map(|e| e.t_s).expect("event");
+    let (from, to) = (window(MotionEventKind::MoveStart), window(MotionEventKind::MoveEnd));
+    let line: Vec<f64> = rec.samples.iter().filter(|x| x.t_s > from && x.t_s <= to).map(|x| x.tcp_speed_m_s * 1e3).collect();
+    let peak = line.iter().copied().fold(0.0, f64::max);
+    let plateau = line.iter().filter(|v| (*v - v_mm_s).abs() < 0.005 * v_mm_s).count();
+    assert!((peak - v_mm_s).abs() < 0.005 * v_mm_s, "{name}: plateau speed {peak} mm/s, programmed {v_mm_s}");
+    assert!(plateau > 50, "{name}: only {plateau} samples on the plateau");
+}
+
+#[test]
+fn line_fine() {
+    check("line_fine");
+}
+
+#[test]
+fn line_plateau_speed() {
+    check_plateau("line_plateau", 200.0);
+}
+
+#[test]
+fn circle_fine() {
+    check("circle_fine");
+}
+
+#[test]
+fn zones_line_line() {
+    check("zones_line_line");
+}
+
+#[test]
+fn zones_mixed_pairs() {
+    check("zones_mixed_pairs");
+}
+
+#[test]
+fn joint_moves_three_ptp_variants() {
+    check("joint_sync");
+    check("joint_async");
+    check("joint_phase");
+}
+
+#[test]
+fn ur5_numerical_ik() {
+    check("ur5_lines");
+}
+
+#[test]
+fn quaternion_rotation_is_slerped_on_lines() {
+    let robot = robot::default_robot();
+    let start = [0.0, 0.0, 0.0, 0.0, 90f64.to_radians(), 0.0];
+    let down = UnitQuaternion::from_euler_angles(0.0, std::f64::consts::PI, 0.0);
+    let tilted = UnitQuaternion::from_euler_angles(0.3, std::f64::consts::PI, 0.2);
+    let target = CartTarget {
+        pose: Pose::new(Vector3::new(0.35, 0.1, 0.4), tilted),
+        conf: [0; 4],
+    };
+    let mut planner = Planner::new(robot, MotionSettings::default(), &start).expect("planner");
+    planner.modes.conf_l = false;
+    let mut rec = Recording::default();
+    let cmd = MoveCommand {
+        kind: MoveKind::Linear(target),
+        speed: SpeedData::from_rapid(100.0, 30.0),
+        time_s: None,
+        zone: ZoneData::FINE,
+        tool: Pose::IDENTITY,
+        wobj: WorkObject::WOBJ0,
+        id: 0,
+    };
+    let from = planner.planned_end_tcp(&Pose::IDENTITY);
+    planner.push(&cmd, false, 0, &mut rec).expect("plans");
+    planner.finish(0, &mut rec);
+    let _ = down;
+    let last = rec.samples.last().expect("samples");
+    assert!(last.tcp.rotation.angle_to(&tilted) < 1e-9);
+    // Reorientation of ~0.4 rad at 30 °/s bounds the duration from below.
+    let angle = from.rotation.angle_to(&tilted);
+    assert!(last.t_s >= angle / 30f64.to_radians());
+}
+
+/// A fly-by point whose successor comes too late becomes a stop point with a warning event.
+#[test]
+fn late_successor_is_a_corner_path_failure() {
+    let file = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/motion/zones_line_line.moves");
+    let (robot, start, _, moves) = parse_moves(&std::fs::read_to_string(file).expect("fixture"));
+    let mut planner = Planner::new(robot, MotionSettings::default(), &start).expect("planner");
+    planner.modes.conf_j = false;
+    planner.modes.conf_l = false;
+    let mut rec = Recording::default();
+    let first = planner.push(&moves[0], false, 0, &mut rec).expect("plans");
+    let fly = planner.push(&moves[1], false, first.continue_at_ns, &mut rec).expect("plans");
+    // The program is blocked for 2 s (a WaitTime) before the next move instruction.
+    let late = fly.continue_at_ns + 2_000_000_000;
+    let next = planner.push(&moves[2], false, late, &mut rec).expect("plans");
+    assert!(next.start_ns >= late);
+    planner.finish(next.continue_at_ns, &mut rec);
+    let failure = rec.events.iter().find(|e| e.kind == MotionEventKind::CornerPathFailure).expect("warning");
+    assert_eq!(failure.id, 1);
+    assert!(rec.events.iter().any(|e| e.id == 1 && e.kind == MotionEventKind::FinePointReached));
+    assert!(!rec.events.iter().any(|e| e.id == 1 && e.kind == MotionEventKind::ZoneEntered));
+}
