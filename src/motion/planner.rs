@@ -245,7 +245,10 @@ impl Planner {
         }
         if now > lo {
             // The program was blocked while the robot needed the next move: stop on the point.
-            self.close_pending(true);
+            if let Some(a) = self.segs.back_mut() {
+                a.stop = true;
+                a.corner_failure = true;
+            }
             return now.max(a_end);
         }
         // Find the earliest feasible overlap start by bisection; `a_end` (no overlap) always is.
