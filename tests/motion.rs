@@ -10,8 +10,8 @@ use std::path::Path;
 use nalgebra::{UnitQuaternion, Vector3};
 use rapidvc::kinematics::{JointVector, Pose, WorkObject};
 use rapidvc::motion::{
-    CartPath, CartTarget, MotionEventKind, MotionSettings, MoveCommand, MoveKind, Planner, PtpSync, Recording, SpeedData,
-    ZoneData,
+    CartPath, CartTarget, MotionEventKind, MotionSettings, MoveCommand, MoveKind, Planner, PtpSync,
+    Recording, SpeedData, ZoneData,
 };
 use rapidvc::robot::{self, RobotModel};
 
@@ -44,7 +44,11 @@ fn parse_moves(text: &str) -> (RobotModel, Vec<f64>, PtpSync, Vec<MoveCommand>) 
                 .collect()
         };
         let zone = |w: &str| {
-            if w == "fine" { ZoneData::FINE } else { ZoneData::z(w.trim_start_matches('z').parse().expect("zone radius")) }
+            if w == "fine" {
+                ZoneData::FINE
+            } else {
+                ZoneData::z(w.trim_start_matches('z').parse().expect("zone radius"))
+            }
         };
         let cart = |v: &[f64]| CartTarget {
             pose: Pose::from_mm_wxyz([v[0], v[1], v[2]], [v[3], v[4], v[5], v[6]]).expect("pose"),
@@ -70,20 +74,34 @@ fn parse_moves(text: &str) -> (RobotModel, Vec<f64>, PtpSync, Vec<MoveCommand>) 
             "sync" => sync = PtpSync::parse(words[1]).expect("sync"),
             "L" | "J" => {
                 let v = nums(1);
-                let kind = if words[0] == "L" { MoveKind::Linear(cart(&v)) } else { MoveKind::Joint(cart(&v)) };
+                let kind = if words[0] == "L" {
+                    MoveKind::Linear(cart(&v))
+                } else {
+                    MoveKind::Joint(cart(&v))
+                };
                 moves.push(mk(kind, v[7]));
             }
             "C" => {
                 let v = nums(1);
                 // The circle point carries the target's orientation, as taught points usually do.
-                let via = Pose::from_mm_wxyz([v[0], v[1], v[2]], [v[6], v[7], v[8], v[9]]).expect("via");
-                moves.push(mk(MoveKind::Circular { via, to: cart(&v[3..]) }, v[10]));
+                let via =
+                    Pose::from_mm_wxyz([v[0], v[1], v[2]], [v[6], v[7], v[8], v[9]]).expect("via");
+                moves.push(mk(
+                    MoveKind::Circular {
+                        via,
+                        to: cart(&v[3..]),
+                    },
+                    v[10],
+                ));
             }
             "A" => {
                 let v = nums(1);
                 let n = robot.dof();
                 let q: Vec<f64> = v[..n].iter().map(|d| d.to_radians()).collect();
-                moves.push(mk(MoveKind::AbsJoint(JointVector::from_slice(&q).expect("joints")), v[n]));
+                moves.push(mk(
+                    MoveKind::AbsJoint(JointVector::from_slice(&q).expect("joints")),
+                    v[n],
+                ));
             }
             other => panic!("line {}: unknown word `{other}`", line_no + 1),
         }
@@ -92,7 +110,12 @@ fn parse_moves(text: &str) -> (RobotModel, Vec<f64>, PtpSync, Vec<MoveCommand>) 
 }
 
 /// Plans a move list with ConfL/ConfJ off (the fixtures do not carry confdata) and returns the run.
-fn plan(robot: RobotModel, start: &[f64], sync: PtpSync, moves: &[MoveCommand]) -> (Recording, Vec<Planned>, RobotModel) {
+fn plan(
+    robot: RobotModel,
+    start: &[f64],
+    sync: PtpSync,
+    moves: &[MoveCommand],
+) -> (Recording, Vec<Planned>, RobotModel) {
     let settings = MotionSettings {
         ptp_sync: sync,
         ..MotionSettings::default()
@@ -106,12 +129,18 @@ fn plan(robot: RobotModel, start: &[f64], sync: PtpSync, moves: &[MoveCommand]) 
         let from = planner.planned_end_tcp(&cmd.tool);
         let path = match cmd.kind {
             MoveKind::Linear(t) => Some(CartPath::line(from, t.pose)),
-            MoveKind::Circular { via, to } => Some(CartPath::circle(from, via, to.pose).expect("circle")),
+            MoveKind::Circular { via, to } => {
+                Some(CartPath::circle(from, via, to.pose).expect("circle"))
+            }
             _ => None,
         };
         planner.push(cmd, false, 0, &mut rec).expect("move plans");
         let end_world = planner.planned_end_tcp(&cmd.tool).translation;
-        planned.push(Planned { cmd: *cmd, path, end_world });
+        planned.push(Planned {
+            cmd: *cmd,
+            path,
+            end_world,
+        });
     }
     planner.finish(0, &mut rec);
     (rec, planned, robot)
@@ -120,7 +149,9 @@ fn plan(robot: RobotModel, start: &[f64], sync: PtpSync, moves: &[MoveCommand]) 
 /// Runs every check on one fixture. Tolerances: 0.01 mm on lines and circles, 1e-6 mm on fine
 /// points, 0.5 % on the plateau speed, the sidecar limits on every finite difference.
 fn check(name: &str) {
-    let file = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/motion").join(format!("{name}.moves"));
+    let file = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/fixtures/motion")
+        .join(format!("{name}.moves"));
     let text = std::fs::read_to_string(&file).expect("fixture");
     let (robot, start, sync, moves) = parse_moves(&text);
     let (rec, planned, robot) = plan(robot, &start, sync, &moves);
@@ -130,39 +161,90 @@ fn check(name: &str) {
     // Strictly increasing time on the cycle grid.
     for w in s.windows(2) {
         assert!(w[1].t_s > w[0].t_s, "{name}: time not increasing");
-        assert!((w[1].t_s - w[0].t_s - dt).abs() < 1e-12, "{name}: sample off the grid");
+        assert!(
+            (w[1].t_s - w[0].t_s - dt).abs() < 1e-12,
+            "{name}: sample off the grid"
+        );
     }
     check_limits(name, &robot, &rec, dt);
     // Per move: the time window in which it runs alone (outside corners).
-    let ev = |id: u32, kind: MotionEventKind| rec.events.iter().find(|e| e.id == id && e.kind == kind).map(|e| e.t_s);
+    let ev = |id: u32, kind: MotionEventKind| {
+        rec.events
+            .iter()
+            .find(|e| e.id == id && e.kind == kind)
+            .map(|e| e.t_s)
+    };
     for (i, p) in planned.iter().enumerate() {
         let id = i as u32;
         let start_t = ev(id, MotionEventKind::MoveStart).expect("start event");
         let end_t = ev(id, MotionEventKind::MoveEnd).expect("end event");
         // The move runs alone after the previous corner ends and before its own zone is entered.
-        let alone_from = if i > 0 { ev(id - 1, MotionEventKind::MoveEnd).unwrap_or(start_t) } else { start_t };
+        let alone_from = if i > 0 {
+            ev(id - 1, MotionEventKind::MoveEnd).unwrap_or(start_t)
+        } else {
+            start_t
+        };
         let alone_to = ev(id, MotionEventKind::ZoneEntered).unwrap_or(end_t);
         if let Some(path) = &p.path {
-            let limit_m = if matches!(path, CartPath::Line { .. }) { 1e-5 } else { 1e-5 };
-            for smp in s.iter().filter(|x| x.t_s >= alone_from - 1e-9 && x.t_s <= alone_to + 1e-9) {
+            // 0.01 mm for lines and circles alike.
+            let limit_m = 1e-5;
+            for smp in s
+                .iter()
+                .filter(|x| x.t_s >= alone_from - 1e-9 && x.t_s <= alone_to + 1e-9)
+            {
                 let d = path.distance_from_path_m(&smp.tcp.translation);
-                assert!(d < limit_m, "{name}: move {i} leaves its path by {:.6} mm at t = {:.3}", d * 1e3, smp.t_s);
+                assert!(
+                    d < limit_m,
+                    "{name}: move {i} leaves its path by {:.6} mm at t = {:.3}",
+                    d * 1e3,
+                    smp.t_s
+                );
             }
         }
         if p.cmd.zone.fine {
-            let reached = s.iter().find(|x| (x.t_s - end_t).abs() < 1e-9).expect("sample at the end");
+            let reached = s
+                .iter()
+                .find(|x| (x.t_s - end_t).abs() < 1e-9)
+                .expect("sample at the end");
             let d = (reached.tcp.translation - p.end_world).norm();
-            assert!(d < 1e-9, "{name}: fine point {i} missed by {:.3e} mm", d * 1e3);
-            assert!(rec.events.iter().any(|e| e.id == id && e.kind == MotionEventKind::FinePointReached));
+            assert!(
+                d < 1e-9,
+                "{name}: fine point {i} missed by {:.3e} mm",
+                d * 1e3
+            );
+            assert!(
+                rec.events
+                    .iter()
+                    .any(|e| e.id == id && e.kind == MotionEventKind::FinePointReached)
+            );
         }
         if let Some(zone_t) = ev(id, MotionEventKind::ZoneEntered) {
             // The corner path: from the zone entry to the end of the move, inside the sphere.
-            let next_len = planned.get(i + 1).map_or(f64::INFINITY, |n| (n.end_world - p.end_world).norm());
-            let prev_end = if i > 0 { planned[i - 1].end_world } else { s[0].tcp.translation };
-            let radius = p.cmd.zone.pzone_tcp_m.min(0.5 * (p.end_world - prev_end).norm()).min(0.5 * next_len);
-            for smp in s.iter().filter(|x| x.t_s >= zone_t - 1e-9 && x.t_s <= end_t + 1e-9) {
+            let next_len = planned
+                .get(i + 1)
+                .map_or(f64::INFINITY, |n| (n.end_world - p.end_world).norm());
+            let prev_end = if i > 0 {
+                planned[i - 1].end_world
+            } else {
+                s[0].tcp.translation
+            };
+            let radius = p
+                .cmd
+                .zone
+                .pzone_tcp_m
+                .min(0.5 * (p.end_world - prev_end).norm())
+                .min(0.5 * next_len);
+            for smp in s
+                .iter()
+                .filter(|x| x.t_s >= zone_t - 1e-9 && x.t_s <= end_t + 1e-9)
+            {
                 let d = (smp.tcp.translation - p.end_world).norm();
-                assert!(d <= radius + 1e-9, "{name}: corner {i} leaves its zone: {:.4} mm > {:.4} mm", d * 1e3, radius * 1e3);
+                assert!(
+                    d <= radius + 1e-9,
+                    "{name}: corner {i} leaves its zone: {:.4} mm > {:.4} mm",
+                    d * 1e3,
+                    radius * 1e3
+                );
             }
         }
     }
@@ -174,19 +256,41 @@ fn check_limits(name: &str, robot: &RobotModel, rec: &Recording, dt: f64) {
     for (j, ax) in robot.axes.iter().enumerate() {
         let q: Vec<f64> = s.iter().map(|x| x.q[j]).collect();
         for (k, v) in q.iter().enumerate() {
-            assert!(*v >= ax.min - 1e-9 && *v <= ax.max + 1e-9, "{name}: joint {} at {v} outside its range (sample {k})", j + 1);
+            assert!(
+                *v >= ax.min - 1e-9 && *v <= ax.max + 1e-9,
+                "{name}: joint {} at {v} outside its range (sample {k})",
+                j + 1
+            );
         }
         let tol = 1.0 + 1e-6;
         for k in 1..q.len() {
             let v = (q[k] - q[k - 1]) / dt;
-            assert!(v.abs() <= ax.velocity * tol, "{name}: joint {} velocity {v} > {} at t = {}", j + 1, ax.velocity, s[k].t_s);
+            assert!(
+                v.abs() <= ax.velocity * tol,
+                "{name}: joint {} velocity {v} > {} at t = {}",
+                j + 1,
+                ax.velocity,
+                s[k].t_s
+            );
             if k >= 2 {
                 let a = (q[k] - 2.0 * q[k - 1] + q[k - 2]) / (dt * dt);
-                assert!(a.abs() <= ax.acceleration * tol, "{name}: joint {} acceleration {a} > {} at t = {}", j + 1, ax.acceleration, s[k].t_s);
+                assert!(
+                    a.abs() <= ax.acceleration * tol,
+                    "{name}: joint {} acceleration {a} > {} at t = {}",
+                    j + 1,
+                    ax.acceleration,
+                    s[k].t_s
+                );
             }
             if k >= 3 {
                 let jk = (q[k] - 3.0 * q[k - 1] + 3.0 * q[k - 2] - q[k - 3]) / (dt * dt * dt);
-                assert!(jk.abs() <= ax.jerk * tol, "{name}: joint {} jerk {jk} > {} at t = {}", j + 1, ax.jerk, s[k].t_s);
+                assert!(
+                    jk.abs() <= ax.jerk * tol,
+                    "{name}: joint {} jerk {jk} > {} at t = {}",
+                    j + 1,
+                    ax.jerk,
+                    s[k].t_s
+                );
             }
         }
     }
@@ -194,18 +298,43 @@ fn check_limits(name: &str, robot: &RobotModel, rec: &Recording, dt: f64) {
 
 /// The TCP speed on the plateau of a long MoveL equals the programmed speed within 0.5 %.
 fn check_plateau(name: &str, v_mm_s: f64) {
-    let file = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/motion").join(format!("{name}.moves"));
+    let file = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/fixtures/motion")
+        .join(format!("{name}.moves"));
     let (robot, start, sync, moves) = parse_moves(&std::fs::read_to_string(file).expect("fixture"));
     let (rec, _, _) = plan(robot, &start, sync, &moves);
     // The last move of the fixture is the long line.
     let id = moves.len() as u32 - 1;
-    let window = |kind| rec.events.iter().find(|e| e.id == id && e.kind == kind).map(|e| e.t_s).expect("event");
-    let (from, to) = (window(MotionEventKind::MoveStart), window(MotionEventKind::MoveEnd));
-    let line: Vec<f64> = rec.samples.iter().filter(|x| x.t_s > from && x.t_s <= to).map(|x| x.tcp_speed_m_s * 1e3).collect();
+    let window = |kind| {
+        rec.events
+            .iter()
+            .find(|e| e.id == id && e.kind == kind)
+            .map(|e| e.t_s)
+            .expect("event")
+    };
+    let (from, to) = (
+        window(MotionEventKind::MoveStart),
+        window(MotionEventKind::MoveEnd),
+    );
+    let line: Vec<f64> = rec
+        .samples
+        .iter()
+        .filter(|x| x.t_s > from && x.t_s <= to)
+        .map(|x| x.tcp_speed_m_s * 1e3)
+        .collect();
     let peak = line.iter().copied().fold(0.0, f64::max);
-    let plateau = line.iter().filter(|v| (*v - v_mm_s).abs() < 0.005 * v_mm_s).count();
-    assert!((peak - v_mm_s).abs() < 0.005 * v_mm_s, "{name}: plateau speed {peak} mm/s, programmed {v_mm_s}");
-    assert!(plateau > 50, "{name}: only {plateau} samples on the plateau");
+    let plateau = line
+        .iter()
+        .filter(|v| (*v - v_mm_s).abs() < 0.005 * v_mm_s)
+        .count();
+    assert!(
+        (peak - v_mm_s).abs() < 0.005 * v_mm_s,
+        "{name}: plateau speed {peak} mm/s, programmed {v_mm_s}"
+    );
+    assert!(
+        plateau > 50,
+        "{name}: only {plateau} samples on the plateau"
+    );
 }
 
 #[test]
@@ -281,21 +410,38 @@ fn quaternion_rotation_is_slerped_on_lines() {
 /// A fly-by point whose successor comes too late becomes a stop point with a warning event.
 #[test]
 fn late_successor_is_a_corner_path_failure() {
-    let file = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/motion/zones_line_line.moves");
+    let file =
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/motion/zones_line_line.moves");
     let (robot, start, _, moves) = parse_moves(&std::fs::read_to_string(file).expect("fixture"));
     let mut planner = Planner::new(robot, MotionSettings::default(), &start).expect("planner");
     planner.modes.conf_j = false;
     planner.modes.conf_l = false;
     let mut rec = Recording::default();
     let first = planner.push(&moves[0], false, 0, &mut rec).expect("plans");
-    let fly = planner.push(&moves[1], false, first.continue_at_ns, &mut rec).expect("plans");
+    let fly = planner
+        .push(&moves[1], false, first.continue_at_ns, &mut rec)
+        .expect("plans");
     // The program is blocked for 2 s (a WaitTime) before the next move instruction.
     let late = fly.continue_at_ns + 2_000_000_000;
-    let next = planner.push(&moves[2], false, late, &mut rec).expect("plans");
+    let next = planner
+        .push(&moves[2], false, late, &mut rec)
+        .expect("plans");
     assert!(next.start_ns >= late);
     planner.finish(next.continue_at_ns, &mut rec);
-    let failure = rec.events.iter().find(|e| e.kind == MotionEventKind::CornerPathFailure).expect("warning");
+    let failure = rec
+        .events
+        .iter()
+        .find(|e| e.kind == MotionEventKind::CornerPathFailure)
+        .expect("warning");
     assert_eq!(failure.id, 1);
-    assert!(rec.events.iter().any(|e| e.id == 1 && e.kind == MotionEventKind::FinePointReached));
-    assert!(!rec.events.iter().any(|e| e.id == 1 && e.kind == MotionEventKind::ZoneEntered));
+    assert!(
+        rec.events
+            .iter()
+            .any(|e| e.id == 1 && e.kind == MotionEventKind::FinePointReached)
+    );
+    assert!(
+        !rec.events
+            .iter()
+            .any(|e| e.id == 1 && e.kind == MotionEventKind::ZoneEntered)
+    );
 }

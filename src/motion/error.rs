@@ -9,14 +9,25 @@ use crate::kinematics::KinematicsError;
 pub enum MotionError {
     /// The target (or a point on the path to it) is out of the robot's reach.
     #[error("position [{:.3}, {:.3}, {:.3}] mm is out of reach: {reason}", position_m[0] * 1e3, position_m[1] * 1e3, position_m[2] * 1e3)]
-    Unreachable { position_m: [f64; 3], reason: String },
+    Unreachable {
+        position_m: [f64; 3],
+        reason: String,
+    },
     /// A joint would leave its working range. `joint` counts from 0.
     #[error("joint {} would be at {:.3}°, outside its limits [{:.3}°, {:.3}°]", joint + 1, value.to_degrees(), min.to_degrees(), max.to_degrees())]
-    JointLimit { joint: usize, value: f64, min: f64, max: f64 },
+    JointLimit {
+        joint: usize,
+        value: f64,
+        min: f64,
+        max: f64,
+    },
     /// The path under `ConfL \On` ends in another configuration than the programmed one.
     #[error("configuration change under ConfL \\On: programmed [{}, {}, {}, {}], the path reaches [{}, {}, {}, {}]",
         programmed[0], programmed[1], programmed[2], programmed[3], reached[0], reached[1], reached[2], reached[3])]
-    ConfigurationChange { programmed: [i32; 4], reached: [i32; 4] },
+    ConfigurationChange {
+        programmed: [i32; 4],
+        reached: [i32; 4],
+    },
     /// No joint solution with the programmed configuration under `ConfJ \On`/`ConfL \On`.
     #[error("no solution with configuration [{}, {}, {}, {}] for the target", conf[0], conf[1], conf[2], conf[3])]
     NoSolutionForConf { conf: [i32; 4] },
@@ -46,14 +57,34 @@ impl MotionError {
         match err {
             KinematicsError::Unreachable { reason, distance_m } => MotionError::Unreachable {
                 position_m,
-                reason: format!("{reason} (about {:.1} mm outside the workspace)", distance_m * 1e3),
+                reason: format!(
+                    "{reason} (about {:.1} mm outside the workspace)",
+                    distance_m * 1e3
+                ),
             },
-            KinematicsError::NotConverged { position_error_m, .. } => MotionError::Unreachable {
+            KinematicsError::NotConverged {
+                position_error_m, ..
+            } => MotionError::Unreachable {
                 position_m,
-                reason: format!("inverse kinematics did not converge (residual {:.3} mm)", position_error_m * 1e3),
+                reason: format!(
+                    "inverse kinematics did not converge (residual {:.3} mm)",
+                    position_error_m * 1e3
+                ),
             },
-            KinematicsError::JointLimit { joint, value, min, max } => MotionError::JointLimit { joint, value, min, max },
-            KinematicsError::NoSolutionForConf { conf, .. } => MotionError::NoSolutionForConf { conf },
+            KinematicsError::JointLimit {
+                joint,
+                value,
+                min,
+                max,
+            } => MotionError::JointLimit {
+                joint,
+                value,
+                min,
+                max,
+            },
+            KinematicsError::NoSolutionForConf { conf, .. } => {
+                MotionError::NoSolutionForConf { conf }
+            }
             other => MotionError::Kinematics(other),
         }
     }

@@ -15,6 +15,6 @@ pub use error::MotionError;
 pub use path::CartPath;
 pub use planner::{Planner, PushOutcome};
 pub use types::{
-    CartTarget, Modes, MotionEvent, MotionEventKind, MotionSample, MotionSettings, MotionSink, MoveCommand, MoveKind,
-    PtpSync, Recording, SpeedData, ZoneData,
+    CartTarget, Modes, MotionEvent, MotionEventKind, MotionSample, MotionSettings, MotionSink,
+    MoveCommand, MoveKind, PtpSync, Recording, SpeedData, ZoneData,
 };

@@ -69,7 +69,8 @@ impl CartPath {
             });
         }
         // Circumcentre of the triangle p0, via, p1 relative to p0.
-        let centre_rel = (n.cross(&a) * b.norm_squared() + b.cross(&n) * a.norm_squared()) / (2.0 * n.norm_squared());
+        let centre_rel = (n.cross(&a) * b.norm_squared() + b.cross(&n) * a.norm_squared())
+            / (2.0 * n.norm_squared());
         let centre = p0 + centre_rel;
         let radius_m = centre_rel.norm();
         let normal = Unit::new_normalize(n);
@@ -78,11 +79,15 @@ impl CartPath {
         let angle_of = |p: Vector3<f64>| {
             let d = p - centre;
             let ang = d.dot(&e2).atan2(d.dot(&e1));
-            if ang <= 0.0 { ang + std::f64::consts::TAU } else { ang }
+            if ang <= 0.0 {
+                ang + std::f64::consts::TAU
+            } else {
+                ang
+            }
         };
         let sweep_rad = angle_of(p1);
         let via_angle = angle_of(via);
-        if !(via_angle < sweep_rad) {
+        if via_angle >= sweep_rad || via_angle.is_nan() {
             // The normal was chosen so that the via point comes first; this guards rounding.
             return Err(MotionError::InvalidCircle {
                 reason: "the circle point does not lie between the start and end points",
@@ -129,7 +134,11 @@ impl CartPath {
     pub fn length_m(&self) -> f64 {
         match self {
             CartPath::Line { start, end } => (end.translation - start.translation).norm(),
-            CartPath::Circle { radius_m, sweep_rad, .. } => radius_m * sweep_rad,
+            CartPath::Circle {
+                radius_m,
+                sweep_rad,
+                ..
+            } => radius_m * sweep_rad,
         }
     }
 
@@ -144,7 +153,11 @@ impl CartPath {
                 ..
             } => {
                 let short = angle_between(&start.rotation, end_relative);
-                if *long_way { std::f64::consts::TAU - short } else { short }
+                if *long_way {
+                    std::f64::consts::TAU - short
+                } else {
+                    short
+                }
             }
         }
     }
@@ -196,7 +209,12 @@ impl CartPath {
                 let s = ((p - a).dot(&d) / len2).clamp(0.0, 1.0);
                 (p - (a + d * s)).norm()
             }
-            CartPath::Circle { centre, radius_m, normal, .. } => {
+            CartPath::Circle {
+                centre,
+                radius_m,
+                normal,
+                ..
+            } => {
                 let d = p - centre;
                 let out_of_plane = d.dot(normal);
                 let in_plane = (d - normal.into_inner() * out_of_plane).norm();
@@ -207,7 +225,12 @@ impl CartPath {
 }
 
 /// Slerp from `a` to `b` the short way round, or the long way when `long` is set.
-fn slerp_directed(a: &UnitQuaternion<f64>, b: &UnitQuaternion<f64>, t: f64, long: bool) -> UnitQuaternion<f64> {
+fn slerp_directed(
+    a: &UnitQuaternion<f64>,
+    b: &UnitQuaternion<f64>,
+    t: f64,
+    long: bool,
+) -> UnitQuaternion<f64> {
     if !long {
         return slerp_shortest(a, b, t);
     }
@@ -238,7 +261,8 @@ mod tests {
 
     #[test]
     fn circle_through_three_points() {
-        let path = CartPath::circle(at(1.0, 0.0, 0.0), at(0.0, 1.0, 0.0), at(-1.0, 0.0, 0.0)).unwrap();
+        let path =
+            CartPath::circle(at(1.0, 0.0, 0.0), at(0.0, 1.0, 0.0), at(-1.0, 0.0, 0.0)).unwrap();
         assert!((path.length_m() - std::f64::consts::PI).abs() < 1e-12);
         let mid = path.at(0.5).translation;
         assert!((mid - Vector3::new(0.0, 1.0, 0.0)).norm() < 1e-12);
@@ -250,14 +274,21 @@ mod tests {
 
     #[test]
     fn collinear_circle_is_an_error() {
-        let err = CartPath::circle(at(0.0, 0.0, 0.0), at(0.5, 0.0, 0.0), at(1.0, 0.0, 0.0)).unwrap_err();
+        let err =
+            CartPath::circle(at(0.0, 0.0, 0.0), at(0.5, 0.0, 0.0), at(1.0, 0.0, 0.0)).unwrap_err();
         assert!(matches!(err, MotionError::InvalidCircle { .. }));
     }
 
     #[test]
     fn circle_orientation_reaches_the_end() {
-        let start = Pose::new(Vector3::new(0.1, 0.0, 0.0), UnitQuaternion::from_euler_angles(0.0, 0.3, 0.0));
-        let end = Pose::new(Vector3::new(0.0, 0.1, 0.0), UnitQuaternion::from_euler_angles(0.2, 0.0, 0.4));
+        let start = Pose::new(
+            Vector3::new(0.1, 0.0, 0.0),
+            UnitQuaternion::from_euler_angles(0.0, 0.3, 0.0),
+        );
+        let end = Pose::new(
+            Vector3::new(0.0, 0.1, 0.0),
+            UnitQuaternion::from_euler_angles(0.2, 0.0, 0.4),
+        );
         let path = CartPath::circle(start, at(0.0707, 0.0707, 0.0), end).unwrap();
         let e = path.at(1.0 - 1e-12);
         assert!(angle_between(&e.rotation, &end.rotation) < 1e-9);

@@ -20,12 +20,13 @@ use std::collections::VecDeque;
 use nalgebra::Vector3;
 use otg::{DofLimits, DofState, Input, Otg, Trajectory};
 
+use super::MotionError;
 use super::path::{CartPath, MIN_ANGLE_RAD, MIN_LENGTH_M};
 use super::segment::{Corner, Seg, SegKind, limit_ratios, pad};
 use super::types::{
-    CartTarget, Modes, MotionEvent, MotionEventKind, MotionSample, MotionSettings, MotionSink, MoveCommand, MoveKind,
+    CartTarget, Modes, MotionEvent, MotionEventKind, MotionSample, MotionSettings, MotionSink,
+    MoveCommand, MoveKind,
 };
-use super::MotionError;
 use crate::kinematics::rotation::angle_between;
 use crate::kinematics::{JointVector, Pose};
 use crate::robot::{IkRequest, IkSolver, RobotModel};
@@ -75,7 +76,11 @@ pub struct Planner {
 
 impl Planner {
     /// A planner for `robot` standing still at `start_q` (radians or metres, one per axis).
-    pub fn new(robot: RobotModel, settings: MotionSettings, start_q: &[f64]) -> Result<Planner, MotionError> {
+    pub fn new(
+        robot: RobotModel,
+        settings: MotionSettings,
+        start_q: &[f64],
+    ) -> Result<Planner, MotionError> {
         let dof = robot.dof();
         if start_q.len() != dof {
             return Err(MotionError::AxisCount {
@@ -83,7 +88,10 @@ impl Planner {
                 got: start_q.len(),
             });
         }
-        robot.chain.check_limits(start_q).map_err(|e| MotionError::from_ik(e, [0.0; 3]))?;
+        robot
+            .chain
+            .check_limits(start_q)
+            .map_err(|e| MotionError::from_ik(e, [0.0; 3]))?;
         if settings.cycle_ns == 0 {
             return Err(MotionError::InvalidArgument {
                 what: "interpolation cycle (ns)",
@@ -149,11 +157,21 @@ impl Planner {
     }
 
     /// Plans a move issued by the program at virtual time `now_ns` and emits what became final.
-    pub fn push(&mut self, cmd: &MoveCommand, conc: bool, now_ns: u64, sink: &mut dyn MotionSink) -> Result<PushOutcome, MotionError> {
+    pub fn push(
+        &mut self,
+        cmd: &MoveCommand,
+        conc: bool,
+        now_ns: u64,
+        sink: &mut dyn MotionSink,
+    ) -> Result<PushOutcome, MotionError> {
         let now = self.tick_of(now_ns);
         self.horizon = self.horizon.max(now);
         let prev_fly_by = self.pending;
-        let share = if prev_fly_by || cmd.zone.is_fly_by() { CORNER_SHARE } else { 1.0 };
+        let share = if prev_fly_by || cmd.zone.is_fly_by() {
+            CORNER_SHARE
+        } else {
+            1.0
+        };
         let planned = self.plan(cmd, share);
         let mut seg = match planned {
             Ok(seg) => seg,
@@ -229,7 +247,9 @@ impl Planner {
 
     /// Decides the corner between the pending fly-by segment and `next`; returns `next`'s start tick.
     fn start_after_fly_by(&mut self, next: &mut Seg, now: u64) -> u64 {
-        let Some(a) = self.segs.back() else { return now };
+        let Some(a) = self.segs.back() else {
+            return now;
+        };
         let a_end = a.end_tick();
         let entry = self.entry_tick(a, Some(next));
         // The overlap may not reach into the successor's own outgoing corner.
@@ -300,14 +320,19 @@ impl Planner {
         let cartesian = a.is_cartesian() && b.is_cartesian() && a.tool == b.tool;
         let count = (a_end - t0 + 1) as usize;
         let mut out = Vec::with_capacity(count * dof);
-        let mut prev = JointVector::from_slice(a.q_at(t0.saturating_sub(1).saturating_sub(a.start))).unwrap_or(self.rest_q);
+        let mut prev =
+            JointVector::from_slice(a.q_at(t0.saturating_sub(1).saturating_sub(a.start)))
+                .unwrap_or(self.rest_q);
         let base = self.settings.base_in_world;
         for i in 0..count {
             let g = t0 + i as u64;
             let qa = a.q_at(g - a.start);
             let qb = b.q_at(i as u64);
             if cartesian {
-                let (ta, tb) = (a.tcp[(g - a.start).min(a.n) as usize], b.tcp[i.min(b.n as usize)]);
+                let (ta, tb) = (
+                    a.tcp[(g - a.start).min(a.n) as usize],
+                    b.tcp[i.min(b.n as usize)],
+                );
                 let pos = ta.translation + tb.translation - p.translation;
                 if (pos - p.translation).norm() > radius + 1e-12 {
                     return None;
@@ -317,10 +342,13 @@ impl Planner {
                 let flange = base.inverse_compose(&tcp).compose(&b.tool.inverse());
                 let q = self
                     .robot
-                    .ik(&flange, &IkRequest {
-                        conf: None,
-                        seed: Some(&prev[..]),
-                    })
+                    .ik(
+                        &flange,
+                        &IkRequest {
+                            conf: None,
+                            seed: Some(&prev[..]),
+                        },
+                    )
                     .ok()?;
                 out.extend_from_slice(&q);
                 prev = q;
@@ -393,14 +421,15 @@ impl Planner {
         let mut k = a.n;
         while k > lowest {
             let tcp = match a.kind {
-                SegKind::Cartesian(_) => a.tcp[(k - 1) as usize],
+                SegKind::Cartesian => a.tcp[(k - 1) as usize],
                 SegKind::Joint => match self.robot.fk(a.q_at(k - 1)) {
                     Ok(f) => base.compose(&f).compose(&a.tool),
                     Err(_) => break,
                 },
             };
             let inside_pos = (tcp.translation - p.translation).norm() <= radius;
-            let inside_ori = theta_a <= MIN_ANGLE_RAD || angle_between(&tcp.rotation, &p.rotation) <= ori;
+            let inside_ori =
+                theta_a <= MIN_ANGLE_RAD || angle_between(&tcp.rotation, &p.rotation) <= ori;
             if !(inside_pos && inside_ori) {
                 break;
             }
@@ -458,22 +487,46 @@ impl Planner {
 
     /// Joint values for a Cartesian target (MoveJ): the programmed configuration under `ConfJ \On`
     /// (nearest to the current joints among its solutions), the nearest solution otherwise.
-    fn solve_target(&self, tcp_world: &Pose, tool: &Pose, target: &CartTarget, conf_on: bool, seed: &[f64]) -> Result<JointVector, MotionError> {
-        let flange = self.settings.base_in_world.inverse_compose(tcp_world).compose(&tool.inverse());
+    fn solve_target(
+        &self,
+        tcp_world: &Pose,
+        tool: &Pose,
+        target: &CartTarget,
+        conf_on: bool,
+        seed: &[f64],
+    ) -> Result<JointVector, MotionError> {
+        let flange = self
+            .settings
+            .base_in_world
+            .inverse_compose(tcp_world)
+            .compose(&tool.inverse());
         let analytic = !matches!(self.robot.solver, IkSolver::Numerical);
         let conf = (conf_on && analytic).then_some(target.conf);
         let pos = tcp_world.position_mm().map(|v| v * 1e-3);
-        let request = IkRequest { conf, seed: Some(seed) };
+        let request = IkRequest {
+            conf,
+            seed: Some(seed),
+        };
         match self.robot.ik(&flange, &request) {
             Ok(q) => Ok(q),
             Err(crate::kinematics::KinematicsError::NoSolutionForConf { .. }) if conf.is_some() => {
                 // The quadrants cf1/cf4/cf6 tolerate one quadrant of rounding at a boundary.
                 let all = self
                     .robot
-                    .ik_all(&flange, &IkRequest { conf: None, seed: Some(seed) })
+                    .ik_all(
+                        &flange,
+                        &IkRequest {
+                            conf: None,
+                            seed: Some(seed),
+                        },
+                    )
                     .map_err(|e| MotionError::from_ik(e, pos))?;
                 all.into_iter()
-                    .find(|q| self.robot.conf(q).is_some_and(|c| conf_close(&c, &target.conf)))
+                    .find(|q| {
+                        self.robot
+                            .conf(q)
+                            .is_some_and(|c| conf_close(&c, &target.conf))
+                    })
                     .ok_or(MotionError::NoSolutionForConf { conf: target.conf })
             }
             Err(e) => Err(MotionError::from_ik(e, pos)),
@@ -483,11 +536,20 @@ impl Planner {
     /// The TCP speed and reorientation speed after `VelSet`.
     fn speeds(&self, cmd: &MoveCommand) -> (f64, f64) {
         let ovr = self.modes.vel_override_pct / 100.0;
-        let v = (cmd.speed.v_tcp_m_s * ovr).min(self.modes.vel_max_m_s).min(self.robot.max_tcp_speed_m_s);
+        let v = (cmd.speed.v_tcp_m_s * ovr)
+            .min(self.modes.vel_max_m_s)
+            .min(self.robot.max_tcp_speed_m_s);
         (v, cmd.speed.v_ori_rad_s * ovr)
     }
 
-    fn plan_joint(&mut self, cmd: &MoveCommand, q0: &[f64], q1: &[f64], start_tcp: Pose, share: f64) -> Result<Seg, MotionError> {
+    fn plan_joint(
+        &mut self,
+        cmd: &MoveCommand,
+        q0: &[f64],
+        q1: &[f64],
+        start_tcp: Pose,
+        share: f64,
+    ) -> Result<Seg, MotionError> {
         let dof = self.dof;
         let base = self.settings.base_in_world;
         let flange1 = self.robot.fk(q1).map_err(MotionError::Kinematics)?;
@@ -527,7 +589,8 @@ impl Planner {
         };
         let mut q = Vec::with_capacity((n as usize + 1) * dof);
         for k in 0..n {
-            self.traj.at_time_into(k as f64 * self.dt, &mut self.otg_buf);
+            self.traj
+                .at_time_into(k as f64 * self.dt, &mut self.otg_buf);
             q.extend(self.otg_buf.iter().map(|s| s.position));
         }
         q.extend_from_slice(q1);
@@ -552,13 +615,20 @@ impl Planner {
         })
     }
 
-    fn plan_cartesian(&mut self, cmd: &MoveCommand, path: CartPath, target: &CartTarget, share: f64) -> Result<Seg, MotionError> {
+    fn plan_cartesian(
+        &mut self,
+        cmd: &MoveCommand,
+        path: CartPath,
+        target: &CartTarget,
+        share: f64,
+    ) -> Result<Seg, MotionError> {
         let dof = self.dof;
         let length = path.length_m();
         let theta = path.reorientation_rad();
         let q0 = self.rest_q;
         // Joint values along the path, chained nearest to the previous, for the speed law.
-        let n_plan = ((length / 0.002).max(theta / 0.5f64.to_radians()).ceil() as usize).clamp(16, 400);
+        let n_plan =
+            ((length / 0.002).max(theta / 0.5f64.to_radians()).ceil() as usize).clamp(16, 400);
         let mut chain = Vec::with_capacity((n_plan + 1) * dof);
         chain.extend_from_slice(&q0);
         let mut prev = q0;
@@ -566,7 +636,11 @@ impl Planner {
         for i in 1..=n_plan {
             let u = i as f64 / n_plan as f64;
             let q = self.ik_along(&path, u, &cmd.tool, &prev)?;
-            if prev.iter().zip(q.iter()).any(|(a, b)| (a - b).abs() > BRANCH_JUMP_RAD) {
+            if prev
+                .iter()
+                .zip(q.iter())
+                .any(|(a, b)| (a - b).abs() > BRANCH_JUMP_RAD)
+            {
                 return Err(MotionError::ConfigurationChange {
                     programmed: self.robot.conf(&prev).unwrap_or([0; 4]),
                     reached: self.robot.conf(&q).unwrap_or([0; 4]),
@@ -601,7 +675,9 @@ impl Planner {
                     d[j][1] = d[j][1].max((at(k) - 2.0 * at(k - 1) + at(k - 2)).abs() / (h * h));
                 }
                 if k >= 3 {
-                    d[j][2] = d[j][2].max((at(k) - 3.0 * at(k - 1) + 3.0 * at(k - 2) - at(k - 3)).abs() / (h * h * h));
+                    d[j][2] = d[j][2].max(
+                        (at(k) - 3.0 * at(k - 1) + 3.0 * at(k - 2) - at(k - 3)).abs() / (h * h * h),
+                    );
                 }
             }
         }
@@ -619,7 +695,13 @@ impl Planner {
             .robot
             .axes
             .iter()
-            .map(|ax| [ax.velocity * PLAN_MARGIN, ax.acceleration * acc_scale, ax.jerk * jerk_scale])
+            .map(|ax| {
+                [
+                    ax.velocity * PLAN_MARGIN,
+                    ax.acceleration * acc_scale,
+                    ax.jerk * jerk_scale,
+                ]
+            })
             .collect();
         let margin = 1.15;
         for j in 0..dof {
@@ -667,7 +749,8 @@ impl Planner {
         // Plan, sample, check against the limits on the grid; slow down uniformly if needed.
         let mut scale = 1.0f64;
         for _ in 0..6 {
-            let limits_u = DofLimits::symmetric(v_u / scale, a_u / (scale * scale), j_u / scale.powi(3));
+            let limits_u =
+                DofLimits::symmetric(v_u / scale, a_u / (scale * scale), j_u / scale.powi(3));
             let profile = match cmd.time_s {
                 Some(t) => otg::with_duration(DofState::at(0.0), DofState::at(1.0), limits_u, t)?,
                 None => otg::time_optimal(DofState::at(0.0), DofState::at(1.0), limits_u)?,
@@ -688,7 +771,14 @@ impl Planner {
             pad(&mut self.scratch, seg.end_q(), 3);
             let acc_check = self.modes.acc_pct.min(100.0) / 100.0 * share;
             let jerk_check = self.modes.ramp_pct.min(100.0) / 100.0 * share;
-            let r = limit_ratios(&self.scratch, dof, self.dt, &self.robot.axes, acc_check, jerk_check);
+            let r = limit_ratios(
+                &self.scratch,
+                dof,
+                self.dt,
+                &self.robot.axes,
+                acc_check,
+                jerk_check,
+            );
             let worst = r[0].max(r[1].sqrt()).max(r[2].cbrt());
             if worst <= 1.0 {
                 return Ok(seg);
@@ -696,7 +786,11 @@ impl Planner {
             scale *= worst * 1.02;
         }
         Err(MotionError::Unreachable {
-            position_m: [path.end().translation.x, path.end().translation.y, path.end().translation.z],
+            position_m: [
+                path.end().translation.x,
+                path.end().translation.y,
+                path.end().translation.z,
+            ],
             reason: "the path cannot be followed within the joint limits".to_string(),
         })
     }
@@ -709,7 +803,7 @@ impl Planner {
         q.extend_from_slice(&self.rest_q);
         Seg {
             id: cmd.id,
-            kind: SegKind::Cartesian(path),
+            kind: SegKind::Cartesian,
             dof: self.dof,
             start: 0,
             n,
@@ -729,7 +823,12 @@ impl Planner {
     }
 
     /// Fills the joint samples of a Cartesian segment from its TCP poses (IK nearest to the previous).
-    fn sample_cartesian(&self, seg: &mut Seg, _path: &CartPath, tool: &Pose) -> Result<(), MotionError> {
+    fn sample_cartesian(
+        &self,
+        seg: &mut Seg,
+        _path: &CartPath,
+        tool: &Pose,
+    ) -> Result<(), MotionError> {
         let base = self.settings.base_in_world;
         let tool_inv = tool.inverse();
         seg.q.truncate(self.dof);
@@ -739,26 +838,49 @@ impl Planner {
             let flange = base.inverse_compose(&tcp).compose(&tool_inv);
             let q = self
                 .robot
-                .ik(&flange, &IkRequest {
-                    conf: None,
-                    seed: Some(&prev[..]),
-                })
-                .map_err(|e| MotionError::from_ik(e, [tcp.translation.x, tcp.translation.y, tcp.translation.z]))?;
+                .ik(
+                    &flange,
+                    &IkRequest {
+                        conf: None,
+                        seed: Some(&prev[..]),
+                    },
+                )
+                .map_err(|e| {
+                    MotionError::from_ik(
+                        e,
+                        [tcp.translation.x, tcp.translation.y, tcp.translation.z],
+                    )
+                })?;
             seg.q.extend_from_slice(&q);
             prev = q;
         }
         Ok(())
     }
 
-    fn ik_along(&self, path: &CartPath, u: f64, tool: &Pose, seed: &[f64]) -> Result<JointVector, MotionError> {
+    fn ik_along(
+        &self,
+        path: &CartPath,
+        u: f64,
+        tool: &Pose,
+        seed: &[f64],
+    ) -> Result<JointVector, MotionError> {
         let tcp = path.at(u);
-        let flange = self.settings.base_in_world.inverse_compose(&tcp).compose(&tool.inverse());
+        let flange = self
+            .settings
+            .base_in_world
+            .inverse_compose(&tcp)
+            .compose(&tool.inverse());
         self.robot
-            .ik(&flange, &IkRequest {
-                conf: None,
-                seed: Some(seed),
+            .ik(
+                &flange,
+                &IkRequest {
+                    conf: None,
+                    seed: Some(seed),
+                },
+            )
+            .map_err(|e| {
+                MotionError::from_ik(e, [tcp.translation.x, tcp.translation.y, tcp.translation.z])
             })
-            .map_err(|e| MotionError::from_ik(e, [tcp.translation.x, tcp.translation.y, tcp.translation.z]))
     }
 
     /// The first tick that may still change: everything before it is final.
@@ -857,7 +979,9 @@ impl Planner {
             }
             let flange = self.robot.fk(&q).unwrap_or(Pose::IDENTITY);
             let tcp = base.compose(&flange).compose(&tool);
-            let speed = self.last_tcp.map_or(0.0, |p| (tcp.translation - p).norm() / self.dt);
+            let speed = self
+                .last_tcp
+                .map_or(0.0, |p| (tcp.translation - p).norm() / self.dt);
             self.last_tcp = Some(tcp.translation);
             sink.sample(&MotionSample {
                 t_s: self.t_s(k),

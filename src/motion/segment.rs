@@ -1,6 +1,5 @@
 //! A planned move sampled on the interpolation grid, and the checks every sample must pass.
 
-use super::path::CartPath;
 use super::types::ZoneData;
 use crate::kinematics::Pose;
 use crate::robot::AxisLimits;
@@ -9,7 +8,7 @@ use crate::robot::AxisLimits;
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) enum SegKind {
     Joint,
-    Cartesian(CartPath),
+    Cartesian,
 }
 
 /// The blend of a fly-by segment into its successor.
@@ -79,7 +78,7 @@ impl Seg {
     }
 
     pub fn is_cartesian(&self) -> bool {
-        matches!(self.kind, SegKind::Cartesian(_))
+        matches!(self.kind, SegKind::Cartesian)
     }
 }
 
@@ -87,13 +86,24 @@ impl Seg {
 /// acceleration, jerk), over a sequence of joint samples `dof` values each, spaced `dt`.
 ///
 /// `acc_scale` and `jerk_scale` shrink the acceleration and jerk limits (corner budgets, AccSet).
-pub(crate) fn limit_ratios(samples: &[f64], dof: usize, dt: f64, axes: &[AxisLimits], acc_scale: f64, jerk_scale: f64) -> [f64; 3] {
+pub(crate) fn limit_ratios(
+    samples: &[f64],
+    dof: usize,
+    dt: f64,
+    axes: &[AxisLimits],
+    acc_scale: f64,
+    jerk_scale: f64,
+) -> [f64; 3] {
     let count = samples.len() / dof.max(1);
     let mut worst = [0.0f64; 3];
     let inv = [1.0 / dt, 1.0 / (dt * dt), 1.0 / (dt * dt * dt)];
     for j in 0..dof {
         let ax = &axes[j];
-        let lim = [ax.velocity, ax.acceleration * acc_scale, ax.jerk * jerk_scale];
+        let lim = [
+            ax.velocity,
+            ax.acceleration * acc_scale,
+            ax.jerk * jerk_scale,
+        ];
         let at = |k: usize| samples[k * dof + j];
         for k in 1..count {
             let d1 = at(k) - at(k - 1);

@@ -90,7 +90,12 @@ impl ZoneData {
     };
 
     /// From RAPID's `[finep, pzone_tcp mm, pzone_ori mm, pzone_eax, zone_ori deg, …]`.
-    pub fn from_rapid(finep: bool, pzone_tcp_mm: f64, pzone_ori_mm: f64, zone_ori_deg: f64) -> ZoneData {
+    pub fn from_rapid(
+        finep: bool,
+        pzone_tcp_mm: f64,
+        pzone_ori_mm: f64,
+        zone_ori_deg: f64,
+    ) -> ZoneData {
         ZoneData {
             fine: finep,
             pzone_tcp_m: pzone_tcp_mm * 1e-3,
