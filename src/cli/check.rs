@@ -4,6 +4,9 @@
 //! `N files, M modules, R routines, E errors, W warnings` goes to stderr so that JSON output stays
 //! machine-readable. Exit status: 0 without errors (warnings allowed), 1 with errors, 2 when a path
 //! cannot be read or holds no RAPID files.
+//!
+//! A program is the files of one folder, or one controller backup (`…/RAPID/TASKn/…`, grouped into
+//! tasks); several folders on one command line are checked as separate programs.
 
 use std::io::Write as _;
 use std::path::PathBuf;
@@ -13,7 +16,7 @@ use crate::rapid::ast::Item;
 use crate::rapid::check::{CheckOptions, PackPolicy, check_loaded};
 use crate::rapid::diag::{self, Diagnostic};
 use crate::rapid::parser::{LoadedUnit, parse_sources};
-use crate::rapid::source::{SourceMap, load_paths};
+use crate::rapid::source::{SourceMap, load_paths, program_root};
 
 #[derive(Debug, clap::Args)]
 pub struct CheckArgs {
@@ -118,16 +121,36 @@ pub fn check_paths_with(paths: &[PathBuf], syntax_only: bool, opts: &CheckOption
     let io_problem = diagnostics
         .iter()
         .any(|d| d.code == "E0001" || d.code == "E0004");
-    let (units, parse_diags) = parse_sources(&map);
+    let (mut units, parse_diags) = parse_sources(&map);
     diagnostics.extend(parse_diags);
+    // Each program (a backup, or the files of one folder) is checked on its own, so that a folder
+    // of example programs does not report their `main`s as duplicates.
+    let roots: Vec<PathBuf> = units
+        .iter()
+        .map(|u| program_root(&map.file(u.file).path))
+        .collect();
+    let mut order: Vec<usize> = (0..units.len()).collect();
+    order.sort_by_key(|&i| roots.iter().position(|r| *r == roots[i]));
+    let mut sorted: Vec<Option<LoadedUnit>> = units.into_iter().map(Some).collect();
+    units = order.iter().filter_map(|&i| sorted[i].take()).collect();
+    let roots: Vec<PathBuf> = order.iter().map(|&i| roots[i].clone()).collect();
     if !syntax_only {
         // Routines with syntax errors are missing from the tree; a missing `main` would be noise.
         let mut opts = opts.clone();
         if diagnostics.iter().any(|d| d.is_error()) {
             opts.require_main = false;
         }
-        let (_program, check_diags) = check_loaded(&units, &opts);
-        diagnostics.extend(check_diags);
+        let mut start = 0;
+        while start < units.len() {
+            let end = start
+                + roots[start..]
+                    .iter()
+                    .take_while(|r| **r == roots[start])
+                    .count();
+            let (_program, check_diags) = check_loaded(&units[start..end], &opts);
+            diagnostics.extend(check_diags);
+            start = end;
+        }
     }
     diag::sort(&mut diagnostics);
     CheckReport {

@@ -320,6 +320,18 @@ pub fn task_of(path: &Path) -> Option<String> {
     }
 }
 
+/// The folder that holds the program a file belongs to: the `RAPID` folder of a controller backup
+/// (all its tasks form one program), otherwise the file's own folder.
+pub fn program_root(path: &Path) -> PathBuf {
+    let parent = path.parent().unwrap_or(Path::new(""));
+    if task_of(path).is_some() {
+        if let Some(rapid) = parent.parent().and_then(Path::parent) {
+            return rapid.to_owned();
+        }
+    }
+    parent.to_owned()
+}
+
 /// Loads files and folders. Folders are walked recursively in sorted order (deterministic file
 /// ids); inside folders only RAPID extensions are read and other files (configuration, `.pgf`
 /// program files, images) are skipped. A file named explicitly is read whatever its extension.
