@@ -324,10 +324,10 @@ pub fn task_of(path: &Path) -> Option<String> {
 /// (all its tasks form one program), otherwise the file's own folder.
 pub fn program_root(path: &Path) -> PathBuf {
     let parent = path.parent().unwrap_or(Path::new(""));
-    if task_of(path).is_some() {
-        if let Some(rapid) = parent.parent().and_then(Path::parent) {
-            return rapid.to_owned();
-        }
+    if task_of(path).is_some()
+        && let Some(rapid) = parent.parent().and_then(Path::parent)
+    {
+        return rapid.to_owned();
     }
     parent.to_owned()
 }
