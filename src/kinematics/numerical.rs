@@ -44,10 +44,10 @@ impl Default for NumericalIk {
         NumericalIk {
             tolerance_m: 1e-6,
             tolerance_rad: 1e-6,
-            max_iterations: 60,
+            max_iterations: 25,
             max_restarts: 200,
-            damping: 1e-4,
-            nullspace_gain: 0.2,
+            damping: 1e-3,
+            nullspace_gain: 0.1,
             rng_seed: 0x5eed_0f4a_9100,
         }
     }
@@ -65,13 +65,13 @@ pub struct NumericalSolution {
 }
 
 #[inline]
-fn pose_error(
+fn pose_error_r(
     target: &Pose,
-    r: &nalgebra::Matrix3<f64>,
-    p: &nalgebra::Vector3<f64>,
+    target_r: &nalgebra::Matrix3<f64>,
+    tf: &super::chain::Tf,
 ) -> Vector6<f64> {
-    let ep = target.translation - p;
-    let er = rotation_vector(&(target.rotation_matrix() * r.transpose()));
+    let ep = target.translation - tf.p;
+    let er = rotation_vector(&(target_r * tf.r.transpose()));
     Vector6::new(ep.x, ep.y, ep.z, er.x, er.y, er.z)
 }
 
@@ -99,27 +99,26 @@ impl NumericalIk {
         let mut home = [0.0; MAX_DOF];
         for i in 0..n {
             home[i] = seed[i].clamp(joints[i].min, joints[i].max);
-            q[i] = home[i];
         }
+        let error_of = |tf: &super::chain::Tf| pose_error_r(target, &target_r, tf);
         let mut best = (f64::INFINITY, f64::INFINITY);
         let mut iterations = 0;
         let mut cols = [Vector6::zeros(); MAX_DOF];
+        let mut trial_cols = [Vector6::zeros(); MAX_DOF];
         for attempt in 0..=self.max_restarts {
-            if attempt > 0 {
+            if attempt == 0 {
+                q[..n].copy_from_slice(&home[..n]);
+            } else {
                 for i in 0..n {
                     let (lo, hi) = finite_range(joints[i].min, joints[i].max, joints[i].kind);
                     q[i] = rng.random_range(lo..=hi);
                 }
             }
-            let mut previous_error = f64::INFINITY;
-            for it in 0..self.max_iterations {
+            let mut e = error_of(&chain.jacobian_tf(&q[..n], &mut cols));
+            let mut err_sq = e.norm_squared();
+            let mut lambda = self.damping;
+            for _ in 0..self.max_iterations {
                 iterations += 1;
-                let tf = chain.jacobian_tf(&q[..n], &mut cols);
-                let e = {
-                    let ep = target.translation - tf.p;
-                    let er = rotation_vector(&(target_r * tf.r.transpose()));
-                    Vector6::new(ep.x, ep.y, ep.z, er.x, er.y, er.z)
-                };
                 let (ep, er) = (e.fixed_rows::<3>(0).norm(), e.fixed_rows::<3>(3).norm());
                 if ep + er < best.0 + best.1 {
                     best = (ep, er);
@@ -133,54 +132,26 @@ impl NumericalIk {
                         restarts: attempt,
                     });
                 }
-                let err_sq = e.norm_squared();
-                // A stalled attempt (no real progress over the last iterations) restarts early.
-                if it >= 20 && err_sq > 0.25 * previous_error && err_sq > 1e-8 {
-                    break;
-                }
-                if it % 10 == 0 {
-                    previous_error = err_sq;
-                }
-                let lambda = 0.5 * err_sq + self.damping;
-                let mut free = [true; MAX_DOF];
-                let mut dq = [0.0; MAX_DOF];
-                for _pass in 0..3 {
-                    let Some(y) = damped_solve(&cols, &free, n, lambda, &e) else {
-                        break;
-                    };
-                    for i in 0..n {
-                        dq[i] = if free[i] { cols[i].dot(&y) } else { 0.0 };
-                    }
-                    if n > 6 && self.nullspace_gain > 0.0 && err_sq > 1e-8 {
-                        add_nullspace(
-                            &cols,
-                            &free,
-                            n,
-                            lambda,
-                            &home,
-                            &q,
-                            self.nullspace_gain,
-                            &mut dq,
-                        );
-                    }
-                    // Freeze joints at a limit that the step pushes further out, then solve again.
-                    let mut changed = false;
-                    for i in 0..n {
-                        let v = q[i] + dq[i];
-                        if free[i]
-                            && ((v < joints[i].min && q[i] <= joints[i].min + 1e-12)
-                                || (v > joints[i].max && q[i] >= joints[i].max - 1e-12))
-                        {
-                            free[i] = false;
-                            changed = true;
-                        }
-                    }
-                    if !changed {
-                        break;
-                    }
-                }
+                let dq = self.step(&cols, joints, n, lambda, &e, &q, &home, err_sq);
+                let mut trial = q;
                 for i in 0..n {
-                    q[i] = (q[i] + dq[i]).clamp(joints[i].min, joints[i].max);
+                    trial[i] = (q[i] + dq[i]).clamp(joints[i].min, joints[i].max);
+                }
+                let trial_e = error_of(&chain.jacobian_tf(&trial[..n], &mut trial_cols));
+                let trial_sq = trial_e.norm_squared();
+                if trial_sq < err_sq {
+                    // Accepted: move and trust the linear model more.
+                    q = trial;
+                    e = trial_e;
+                    err_sq = trial_sq;
+                    std::mem::swap(&mut cols, &mut trial_cols);
+                    lambda = (lambda * 0.3).max(1e-12);
+                } else {
+                    // Rejected: damp harder; a hopeless damping means a local minimum, so restart.
+                    lambda *= 8.0;
+                    if lambda > 1e4 {
+                        break;
+                    }
                 }
             }
         }
@@ -190,11 +161,62 @@ impl NumericalIk {
         })
     }
 
+    /// One damped least-squares step with the active set of joint limits and the null-space term.
+    fn step(
+        &self,
+        cols: &[Vector6<f64>; MAX_DOF],
+        joints: &[super::chain::JointSpec],
+        n: usize,
+        lambda: f64,
+        e: &Vector6<f64>,
+        q: &[f64; MAX_DOF],
+        home: &[f64; MAX_DOF],
+        err_sq: f64,
+    ) -> [f64; MAX_DOF] {
+        let mut free = [true; MAX_DOF];
+        let mut dq = [0.0; MAX_DOF];
+        for _pass in 0..3 {
+            let Some(y) = damped_solve(cols, &free, n, lambda, e) else {
+                break;
+            };
+            for i in 0..n {
+                dq[i] = if free[i] { cols[i].dot(&y) } else { 0.0 };
+            }
+            if n > 6 && self.nullspace_gain > 0.0 && err_sq > 1e-6 {
+                add_nullspace(
+                    cols,
+                    &free,
+                    n,
+                    lambda,
+                    home,
+                    q,
+                    self.nullspace_gain,
+                    &mut dq,
+                );
+            }
+            // Freeze joints at a limit that the step pushes further out, then solve again.
+            let mut changed = false;
+            for i in 0..n {
+                let v = q[i] + dq[i];
+                let at_min = v < joints[i].min && q[i] <= joints[i].min + 1e-12;
+                let at_max = v > joints[i].max && q[i] >= joints[i].max - 1e-12;
+                if free[i] && (at_min || at_max) {
+                    free[i] = false;
+                    changed = true;
+                }
+            }
+            if !changed {
+                break;
+            }
+        }
+        dq
+    }
+
     /// The pose error `[position; rotation vector]` of `q` against `target`.
     pub fn error(chain: &Chain, target: &Pose, q: &[f64]) -> Result<Vector6<f64>, KinematicsError> {
         chain.check_joints(q)?;
         let tf = chain.fk_tf(q);
-        Ok(pose_error(target, &tf.r, &tf.p))
+        Ok(pose_error_r(target, &target.rotation_matrix(), &tf))
     }
 }
 
@@ -223,7 +245,52 @@ fn damped_solve(
             a.ger(1.0, &cols[i], &cols[i], 1.0);
         }
     }
-    a.cholesky().map(|c| c.solve(e))
+    solve_spd6(&a, e)
+}
+
+/// Solves `A·x = b` for a symmetric positive definite 6 × 6 `A` by Cholesky factorisation.
+///
+/// Written out for the fixed size: it is the inner loop of the solver, and the generic
+/// factorisation spent most of its time in bookkeeping.
+#[allow(clippy::needless_range_loop)] // Index loops mirror the textbook recurrences.
+fn solve_spd6(a: &Matrix6<f64>, b: &Vector6<f64>) -> Option<Vector6<f64>> {
+    let mut l = [[0.0f64; 6]; 6];
+    for j in 0..6 {
+        let mut d = a[(j, j)];
+        for k in 0..j {
+            d -= l[j][k] * l[j][k];
+        }
+        if d.is_nan() || d <= 0.0 {
+            return None;
+        }
+        let d = d.sqrt();
+        l[j][j] = d;
+        let inv = 1.0 / d;
+        for i in j + 1..6 {
+            let mut s = a[(i, j)];
+            for k in 0..j {
+                s -= l[i][k] * l[j][k];
+            }
+            l[i][j] = s * inv;
+        }
+    }
+    let mut y = [0.0f64; 6];
+    for i in 0..6 {
+        let mut s = b[i];
+        for k in 0..i {
+            s -= l[i][k] * y[k];
+        }
+        y[i] = s / l[i][i];
+    }
+    let mut x = [0.0f64; 6];
+    for i in (0..6).rev() {
+        let mut s = y[i];
+        for k in i + 1..6 {
+            s -= l[k][i] * x[k];
+        }
+        x[i] = s / l[i][i];
+    }
+    Some(Vector6::from(x))
 }
 
 /// Adds `k·(I − J⁺·J)·(home − q)` restricted to the free joints, with the damped pseudo-inverse.

@@ -55,13 +55,13 @@ pub struct OpwSolutions {
 /// Wraps an angle into (−π, π].
 #[inline]
 pub fn wrap_pi(a: f64) -> f64 {
-    let mut r = a % (2.0 * PI);
-    if r > PI {
-        r -= 2.0 * PI;
-    } else if r <= -PI {
-        r += 2.0 * PI;
+    use std::f64::consts::TAU;
+    if a > -PI && a <= PI {
+        return a;
     }
-    r
+    // floor is much cheaper than the f64 remainder, which dominated the solver's time.
+    let r = a - TAU * ((a + PI) / TAU).floor();
+    if r <= -PI { r + TAU } else { r }
 }
 
 /// acos for arguments that may exceed ±1 by rounding; `None` when clearly outside.
@@ -202,7 +202,7 @@ impl OpwParams {
                     c23,
                 );
                 let w = r03.transpose() * r;
-                let sb = w[(0, 2)].hypot(w[(1, 2)]);
+                let sb = (w[(0, 2)] * w[(0, 2)] + w[(1, 2)] * w[(1, 2)]).sqrt();
                 let t5 = sb.atan2(w[(2, 2)]);
                 let (t4, t6) = if sb > 1e-12 {
                     (w[(1, 2)].atan2(w[(0, 2)]), w[(2, 1)].atan2(-w[(2, 0)]))
