@@ -15,7 +15,8 @@ pub enum Synchronization {
     /// Fully synchronous: all DoFs share the phase timing (a straight line in joint space) when the
     /// problem allows it, otherwise `Time`.
     Phase,
-    /// Asynchronous PTP: each DoF as fast as it can.
+    /// Asynchronous PTP: each DoF as fast as it can. The minimum duration then only extends the
+    /// trajectory as a whole and durations are not discretised.
     None,
 }
 

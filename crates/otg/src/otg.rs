@@ -130,12 +130,13 @@ impl Otg {
             .then_some(self.delta_time_s);
 
         if input.synchronization == Synchronization::None {
-            let mut duration: f64 = 0.0;
-            for (dof, block) in self.blocks.iter().enumerate() {
-                let t = sync_time(std::slice::from_ref(block), min_duration, discrete);
-                let pr = fit(block, t, dof)?;
-                duration = duration.max(pr.duration());
-                trajectory.profiles.push(pr);
+            // Asynchronous: every DoF moves time-optimally. As in ruckig, a minimum duration only
+            // extends the trajectory as a whole (the DoFs wait at their targets) and durations are
+            // not discretised, since no DoF's own timing is adjusted.
+            let mut duration = min_duration;
+            for block in &self.blocks {
+                duration = duration.max(block.t_min);
+                trajectory.profiles.push(block.min);
             }
             trajectory.duration = duration;
             return Ok(());

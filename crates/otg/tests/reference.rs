@@ -5,7 +5,7 @@
 // Negated comparisons such as `!(x <= tol)` are deliberate: they also catch NaN.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
-use otg::{ControlInterface, Input, Otg, Synchronization, Trajectory};
+use otg::{ControlInterface, DurationDiscretization, Input, Otg, Synchronization, Trajectory};
 use serde::Deserialize;
 
 #[derive(Debug, Deserialize)]
@@ -25,6 +25,8 @@ struct Case {
     max_jerk: Vec<Option<f64>>,
     min_velocity: Option<Vec<f64>>,
     min_acceleration: Option<Vec<f64>>,
+    minimum_duration: Option<f64>,
+    delta_time: Option<f64>,
     duration: f64,
     independent_min_durations: Vec<f64>,
 }
@@ -55,6 +57,10 @@ fn input_of(c: &Case) -> Input {
         "time_if_necessary" => Synchronization::TimeIfNecessary,
         other => panic!("unknown synchronization {other}"),
     };
+    input.minimum_duration = c.minimum_duration;
+    if c.delta_time.is_some() {
+        input.duration_discretization = DurationDiscretization::Discrete;
+    }
     if c.control_interface.as_deref() == Some("velocity") {
         input.control_interface = ControlInterface::Velocity;
     }
@@ -68,7 +74,7 @@ fn rel_err(a: f64, b: f64) -> f64 {
 /// Compares one case; returns a description of the disagreement, if any.
 fn check(c: &Case) -> Option<String> {
     let input = input_of(c);
-    let mut otg = Otg::new(input.dofs(), 0.001);
+    let mut otg = Otg::new(input.dofs(), c.delta_time.unwrap_or(0.001));
     let mut traj = Trajectory::new();
     if let Err(e) = otg.calculate(&input, &mut traj) {
         return Some(format!("error: {e}"));

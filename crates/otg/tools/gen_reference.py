@@ -15,7 +15,7 @@ import math
 import random
 import sys
 
-from ruckig import ControlInterface, InputParameter, Result, Ruckig, RuckigError, Synchronization, Trajectory
+from ruckig import ControlInterface, DurationDiscretization, InputParameter, Result, Ruckig, RuckigError, Synchronization, Trajectory
 
 SYNC = {
     "time": Synchronization.Time,
@@ -81,7 +81,14 @@ def solve(case):
     if case.get("control_interface") == "velocity":
         inp.control_interface = ControlInterface.Velocity
     inp.synchronization = SYNC[case["synchronization"]]
-    otg = Ruckig(dofs)
+    if "minimum_duration" in case:
+        inp.minimum_duration = case["minimum_duration"]
+    delta_time = case.get("delta_time")
+    if delta_time is not None:
+        inp.duration_discretization = DurationDiscretization.Discrete
+        otg = Ruckig(dofs, delta_time)
+    else:
+        otg = Ruckig(dofs)
     traj = Trajectory(dofs)
     try:
         result = otg.calculate(inp, traj)
@@ -95,8 +102,10 @@ def solve(case):
 def main():
     rng = random.Random(20210712)
     plan = [
-        ("rest_to_rest", 1800),
-        ("arbitrary", 2800),
+        ("rest_to_rest", 1500),
+        ("arbitrary", 2400),
+        ("minimum_duration", 400),
+        ("discrete", 400),
         ("target_state", 800),
         ("asymmetric", 800),
         ("second_order", 500),
@@ -108,11 +117,15 @@ def main():
         while made < count:
             dofs = rng.randint(1, 7)
             sync = rng.choice(list(SYNC))
-            base = "arbitrary" if category == "velocity" else category
+            base = "arbitrary" if category in ("velocity", "minimum_duration", "discrete") else category
             case = make_case(rng, base, dofs, sync)
+            case["category"] = category
             if category == "velocity":
-                case["category"] = "velocity"
                 case["control_interface"] = "velocity"
+            if category == "minimum_duration":
+                case["minimum_duration"] = r6(rng.uniform(0.0, 12.0))
+            if category == "discrete":
+                case["delta_time"] = rng.choice([0.001, 0.004, 0.01, 0.05])
             res = solve(case)
             if res is None:
                 continue
