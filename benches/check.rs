@@ -15,8 +15,12 @@ fn generate(target_bytes: usize) -> String {
     let mut s = String::with_capacity(target_bytes + 4096);
     s.push_str("MODULE BenchMain\n");
     s.push_str("  ! Generated for the checker benchmark.\n");
-    s.push_str("  RECORD partdata\n    string name;\n    num weight;\n    pos offset;\n  ENDRECORD\n");
-    s.push_str("  PERS tooldata tGrip := [TRUE,[[0,0,120],[1,0,0,0]],[1.2,[0,0,50],[1,0,0,0],0,0,0]];\n");
+    s.push_str(
+        "  RECORD partdata\n    string name;\n    num weight;\n    pos offset;\n  ENDRECORD\n",
+    );
+    s.push_str(
+        "  PERS tooldata tGrip := [TRUE,[[0,0,120],[1,0,0,0]],[1.2,[0,0,50],[1,0,0,0],0,0,0]];\n",
+    );
     s.push_str("  PERS wobjdata wTable := [FALSE,TRUE,\"\",[[600,0,200],[1,0,0,0]],[[0,0,0],[1,0,0,0]]];\n");
     s.push_str("  VAR partdata part := [\"bolt\", 0.2, [0, 0, 15]];\n");
     s.push_str("  VAR num counter := 0;\n  VAR clock clk;\n");
@@ -53,23 +57,35 @@ fn generate(target_bytes: usize) -> String {
         );
         i += 1;
     }
-    s.push_str("  PROC main()\n    ClkStart clk;\n    r0 100;\n    r1 50 \\slow;\n  ENDPROC\nENDMODULE\n");
+    s.push_str(
+        "  PROC main()\n    ClkStart clk;\n    r0 100;\n    r1 50 \\slow;\n  ENDPROC\nENDMODULE\n",
+    );
     s
 }
 
 fn bench(c: &mut Criterion) {
     let text = generate(10 * 1024 * 1024);
     let (unit, parse_diags) = parse_unit(FileId(0), &text);
-    assert!(parse_diags.is_empty(), "generated module must parse: {parse_diags:?}");
+    assert!(
+        parse_diags.is_empty(),
+        "generated module must parse: {parse_diags:?}"
+    );
     let units = vec![unit];
     let (_, check_diags) = check_program(&units);
-    assert!(check_diags.is_empty(), "generated module must check clean: {check_diags:?}");
+    assert!(
+        check_diags.is_empty(),
+        "generated module must check clean: {check_diags:?}"
+    );
 
     let mut g = c.benchmark_group("check_10MB");
     g.throughput(Throughput::Bytes(text.len() as u64));
     g.sample_size(10);
-    g.bench_function("parse", |b| b.iter(|| black_box(parse_unit(FileId(0), black_box(&text)))));
-    g.bench_function("check", |b| b.iter(|| black_box(check_program(black_box(&units)))));
+    g.bench_function("parse", |b| {
+        b.iter(|| black_box(parse_unit(FileId(0), black_box(&text))))
+    });
+    g.bench_function("check", |b| {
+        b.iter(|| black_box(check_program(black_box(&units))))
+    });
     g.bench_function("parse_and_check", |b| {
         b.iter(|| {
             let (unit, _) = parse_unit(FileId(0), black_box(&text));

@@ -488,7 +488,9 @@ impl BuiltinTable {
 
     /// Predefined data by an already lower-cased name.
     pub fn data_folded(&self, key: &str) -> Option<&PredefinedData> {
-        self.data_index.get_folded(key).and_then(|&i| self.data.get(i))
+        self.data_index
+            .get_folded(key)
+            .and_then(|&i| self.data.get(i))
     }
 
     pub fn instructions(&self) -> &[Signature] {

@@ -2,8 +2,8 @@
 //! expression and call. Linear in the size of the program; lookups do not allocate.
 
 use super::builtins::{
-    self,
-    BuiltinTable, Mode, ParamGroup, ParamSig, ParamType, PredefStorage, RoutineClass, Signature,
+    self, BuiltinTable, Mode, ParamGroup, ParamSig, ParamType, PredefStorage, RoutineClass,
+    Signature,
 };
 use super::names::{NameMap, suggest, with_folded};
 use super::program::*;

@@ -136,8 +136,14 @@ pub fn check_loaded(
             });
             continue;
         }
-        let is_sys = |u: &LoadedUnit| !u.unit.modules.is_empty() && u.unit.modules.iter().all(|m| m.is_system());
-        let shared: Vec<&SourceUnit> = group.iter().filter(|u| is_sys(u) && !has_main(u)).map(|u| &u.unit).collect();
+        let is_sys = |u: &LoadedUnit| {
+            !u.unit.modules.is_empty() && u.unit.modules.iter().all(|m| m.is_system())
+        };
+        let shared: Vec<&SourceUnit> = group
+            .iter()
+            .filter(|u| is_sys(u) && !has_main(u))
+            .map(|u| &u.unit)
+            .collect();
         for m in group.iter().copied().filter(|u| !is_sys(u) || has_main(u)) {
             let name = map
                 .get(m.file)
