@@ -9,6 +9,7 @@ pub mod fk;
 pub mod ik;
 pub mod otg;
 pub mod run;
+pub mod run_motion;
 
 /// Exit code for usage and IO problems, shared by every subcommand.
 pub const EXIT_USAGE: u8 = 2;

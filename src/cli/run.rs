@@ -1,4 +1,5 @@
-//! `rapidvc run FILE_OR_DIR... [--tp-input FILE] [--io FILE] [--max-instructions N]`.
+//! `rapidvc run FILE_OR_DIR... [--tp-input FILE] [--io FILE] [--max-instructions N] [--robot R]
+//! [--cycle-ms 4] [--ptp synchronous] [--trace FILE.csv] [--events FILE.jsonl] [--plot FILE.svg] [--summary FILE.json]`.
 //!
 //! TP output goes to stdout, one line per `TPWrite`; diagnostics, runtime errors and the summary
 //! line (virtual time, instructions executed) go to stderr. Exit status: 0 normal end (also after
@@ -47,6 +48,9 @@ pub struct RunArgs {
     /// Cycle-time summary JSON output.
     #[arg(long)]
     pub summary: Option<PathBuf>,
+    /// PTP variant of joint moves: synchronous (default), asynchronous or phase (fully synchronous).
+    #[arg(long, default_value = "synchronous")]
+    pub ptp: String,
     /// Stop with an error after this many executed instructions.
     #[arg(long)]
     pub max_instructions: Option<u64>,
@@ -77,21 +81,6 @@ fn usage(msg: impl std::fmt::Display) -> ExitCode {
 }
 
 pub fn run(args: RunArgs) -> ExitCode {
-    // Options that need the motion system are refused rather than ignored.
-    for (given, flag) in [
-        (args.robot.is_some(), "--robot"),
-        (args.trace.is_some(), "--trace"),
-        (args.events.is_some(), "--events"),
-        (args.plot.is_some(), "--plot"),
-        (args.summary.is_some(), "--summary"),
-        (args.cycle_ms != 4.0, "--cycle-ms"),
-    ] {
-        if given {
-            return usage(format!(
-                "{flag} needs the motion system (issue 6), which is not available yet"
-            ));
-        }
-    }
     let signals = match &args.io {
         None => SignalTable::from_config(&IoConfig::default_with_signals()),
         Some(path) => match std::fs::read_to_string(path) {
@@ -148,6 +137,25 @@ pub fn run(args: RunArgs) -> ExitCode {
     };
 
     let mut controller = Controller::new(signals);
+    let motion_options = super::run_motion::MotionOptions {
+        robot: args.robot.as_deref(),
+        cycle_ms: args.cycle_ms,
+        ptp: &args.ptp,
+        trace: args.trace.as_deref(),
+        events: args.events.as_deref(),
+        plot: args.plot.as_deref(),
+        summary: args.summary.as_deref(),
+        title: args
+            .paths
+            .iter()
+            .map(|p| p.display().to_string())
+            .collect::<Vec<_>>()
+            .join(" "),
+    };
+    let motion = match super::run_motion::setup(&motion_options, &report.map, &mut controller) {
+        Ok(m) => m,
+        Err(e) => return usage(e),
+    };
     let mut pendant =
         ScriptedPendant::new(Stdout(std::io::BufWriter::new(std::io::stdout())), &script);
     let options = RunOptions {
@@ -156,8 +164,12 @@ pub fn run(args: RunArgs) -> ExitCode {
     };
     let run = exec::run(&program, &mut controller, &mut pendant, "main", options);
     drop(pendant);
+    let motion_line = match super::run_motion::finish(&motion, &mut controller) {
+        Ok(line) => line,
+        Err(e) => return usage(e),
+    };
     let summary = format!(
-        "virtual time {:.3} s, {} instructions executed",
+        "virtual time {:.3} s, {} instructions executed; {motion_line}",
         run.virtual_time_ns as f64 / 1e9,
         run.instructions
     );

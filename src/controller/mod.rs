@@ -79,6 +79,9 @@ pub trait MotionPort: Send {
 
     /// The program ended: let the robot finish its queued motion.
     fn finish(&mut self, clock: &mut VirtualClock) -> Result<(), MotionFailure>;
+
+    /// `WaitTime \InPos`: wait until the robot stands still on its last programmed point.
+    fn wait_in_pos(&mut self, _clock: &mut VirtualClock) {}
 }
 
 /// The motion port used until the motion system exists: every request fails with a clear message.

@@ -397,6 +397,10 @@ pub(crate) fn call(m: &mut Machine<'_, '_>, b: B, a: &[BArg]) -> R<Option<Value>
             if t < 0.0 || !t.is_finite() {
                 return Err(m.rerr("ERR_ARGVALERR", format!("WaitTime of {t} s")));
             }
+            if m.arg_given(&a[0]) {
+                let ctl = &mut *m.ctl;
+                ctl.motion.wait_in_pos(&mut ctl.clock);
+            }
             let until = m.ctl.clock.now_ns() + s_to_ns(t);
             m.ctl.advance_to(until);
             None

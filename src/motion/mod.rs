@@ -8,12 +8,14 @@
 pub mod error;
 pub mod path;
 pub mod planner;
+pub mod port;
 mod segment;
 pub mod types;
 
 pub use error::MotionError;
 pub use path::CartPath;
 pub use planner::{Planner, PushOutcome};
+pub use port::RapidMotion;
 pub use types::{
     CartTarget, Modes, MotionEvent, MotionEventKind, MotionSample, MotionSettings, MotionSink,
     MoveCommand, MoveKind, PtpSync, Recording, SpeedData, ZoneData,

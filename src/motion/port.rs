@@ -1,0 +1,553 @@
+//! The controller's motion port: RAPID motion instructions and functions on top of the planner.
+//!
+//! This is the one place where RAPID data (`robtarget`, `jointtarget`, `speeddata`, `zonedata`,
+//! `tooldata`, `wobjdata` in mm, degrees and quaternions) becomes the planner's SI data, and where
+//! planner errors become RAPID errors (`ERR_ROBLIMIT`, catchable by `ERROR` handlers).
+//!
+//! Program pointer and motion pointer: a move to a fly-by point returns when the robot starts the
+//! move, so the logic after it runs while the robot moves and the next move can be blended in; a
+//! move to a stop point (or `\Conc` off and `fine`) returns when the robot stands on the point.
+//! `CRobT`, `CJointT`, `CPos`, `WaitRob` and `WaitTime \InPos` synchronise: a pending fly-by point
+//! becomes a stop point and they see the robot at rest. A move that comes after the robot needed it
+//! (the program was blocked in a wait) turns the previous fly-by point into a stop point and logs a
+//! corner-path-failure warning.
+//!
+//! Not supported (each gives a clear error): `StopMove`, `StartMove`, `ClearPath`, stationary tools
+//! (`robhold = FALSE`), robot-held work objects, `\Corr`, external axes.
+
+use std::sync::{Arc, Mutex};
+
+use crate::controller::{MotionArg, MotionFailure, MotionPort, MotionRequest, VirtualClock};
+use crate::exec::value::Value;
+use crate::kinematics::{JointKind, JointVector, Pose, WorkObject};
+use crate::rapid::ast::Span;
+use crate::robot::IkRequest;
+use crate::trace::Recorder;
+
+use super::{CartTarget, MotionError, MoveCommand, MoveKind, Planner, SpeedData, ZoneData};
+
+/// Turns a source span into `file:line` for events and the summary.
+pub type Locator = Box<dyn Fn(Span) -> String + Send>;
+
+/// The motion system as the interpreter's [`MotionPort`].
+pub struct RapidMotion {
+    planner: Planner,
+    recorder: Arc<Mutex<Recorder>>,
+    locate: Locator,
+    /// The tool and work object of the last move (the active ones for `CRobT`).
+    active_tool: Pose,
+    active_wobj: WorkObject,
+}
+
+impl RapidMotion {
+    /// A port driving `planner`, recording into `recorder`.
+    pub fn new(planner: Planner, recorder: Arc<Mutex<Recorder>>, locate: Locator) -> RapidMotion {
+        RapidMotion {
+            planner,
+            recorder,
+            locate,
+            active_tool: Pose::IDENTITY,
+            active_wobj: WorkObject::WOBJ0,
+        }
+    }
+
+    fn with_recorder<T>(&self, f: impl FnOnce(&mut Recorder) -> T) -> T {
+        let mut guard = match self.recorder.lock() {
+            Ok(g) => g,
+            Err(poisoned) => poisoned.into_inner(),
+        };
+        f(&mut guard)
+    }
+
+    fn move_instruction(
+        &mut self,
+        request: &MotionRequest<'_>,
+        clock: &mut VirtualClock,
+    ) -> Result<(), MotionFailure> {
+        let name = request.instruction;
+        let args = Args(request.args);
+        let required = args.required();
+        let (kind, rest) = match name {
+            "MoveAbsJ" => (
+                MoveKind::AbsJoint(self.joint_target(arg(&required, 0, name)?)?),
+                1,
+            ),
+            "MoveJ" => (MoveKind::Joint(rob_target(arg(&required, 0, name)?)?), 1),
+            "MoveL" => (MoveKind::Linear(rob_target(arg(&required, 0, name)?)?), 1),
+            "MoveC" => {
+                let via = rob_target(arg(&required, 0, name)?)?;
+                let to = rob_target(arg(&required, 1, name)?)?;
+                (MoveKind::Circular { via: via.pose, to }, 2)
+            }
+            _ => return Err(unsupported(name)),
+        };
+        let speed = speed_data(arg(&required, rest, name)?)?;
+        let mut zone = zone_data(arg(&required, rest + 1, name)?)?;
+        let tool = tool_data(arg(&required, rest + 2, name)?)?;
+        let wobj = match args.named("WObj") {
+            Some(v) => wobj_data(v)?,
+            None => WorkObject::WOBJ0,
+        };
+        if args.named("Corr").is_some() {
+            return Err(unsupported("\\Corr (path correction)"));
+        }
+        let mut speed = speed;
+        if let Some(v) = args.named("V").and_then(Value::as_f64) {
+            speed.v_tcp_m_s = v * 1e-3;
+        }
+        let time_s = args.named("T").and_then(Value::as_f64);
+        if let Some(z) = args.named("Z").and_then(Value::as_f64) {
+            zone.pzone_tcp_m = z * 1e-3;
+        }
+        let conc = args.named("Conc").is_some();
+        let location = (self.locate)(request.location);
+        let now = clock.now_ns();
+        let id = self.with_recorder(|r| {
+            let id = r.register(name, location);
+            r.note(now as f64 * 1e-9, "instruction_start", Some(id), None);
+            id
+        });
+        let cmd = MoveCommand {
+            kind,
+            speed,
+            time_s,
+            zone,
+            tool,
+            wobj,
+            id,
+        };
+        self.active_tool = tool;
+        self.active_wobj = wobj;
+        let recorder = Arc::clone(&self.recorder);
+        let mut guard = match recorder.lock() {
+            Ok(g) => g,
+            Err(poisoned) => poisoned.into_inner(),
+        };
+        let outcome = self.planner.push(&cmd, conc, now, &mut *guard);
+        match outcome {
+            Ok(o) => {
+                clock.advance_to(o.continue_at_ns);
+                guard.note(clock.now_s(), "instruction_end", Some(id), None);
+                Ok(())
+            }
+            Err(e) => {
+                let message = format!("{name}: {e}");
+                guard.note(now as f64 * 1e-9, "error", Some(id), Some(message.clone()));
+                Err(rapid_error(&e, message))
+            }
+        }
+    }
+
+    fn sync(&mut self, clock: &mut VirtualClock) {
+        let recorder = Arc::clone(&self.recorder);
+        let mut guard = match recorder.lock() {
+            Ok(g) => g,
+            Err(poisoned) => poisoned.into_inner(),
+        };
+        let rest = self.planner.sync(clock.now_ns(), &mut *guard);
+        clock.advance_to(rest);
+    }
+
+    fn joint_target(&self, v: &Value) -> Result<JointVector, MotionFailure> {
+        let fields = v.fields().ok_or_else(|| bad("jointtarget"))?;
+        let robax: [f64; 6] = fields
+            .first()
+            .and_then(Value::num_fields::<6>)
+            .ok_or_else(|| bad("jointtarget.robax"))?;
+        let extax: [f64; 6] = fields
+            .get(1)
+            .and_then(Value::num_fields::<6>)
+            .unwrap_or([9e9; 6]);
+        let robot = self.planner.robot();
+        let mut q = JointVector::zeros(robot.dof());
+        for (j, (out, ax)) in q.iter_mut().zip(&robot.axes).enumerate() {
+            // Axes beyond six (7-axis arms) come from the first external axes.
+            let raw = if j < 6 { robax[j] } else { extax[j - 6] };
+            if raw.abs() >= 8.9e9 {
+                return Err(MotionFailure::Rapid {
+                    errno_name: "ERR_ROBLIMIT",
+                    message: format!(
+                        "jointtarget: axis {} is unused (9E+09) but the robot has it",
+                        j + 1
+                    ),
+                });
+            }
+            *out = match ax.kind {
+                JointKind::Revolute => raw.to_radians(),
+                JointKind::Prismatic => raw * 1e-3,
+            };
+        }
+        Ok(q)
+    }
+
+    fn jointtarget_value(&self, q: &[f64]) -> Value {
+        let robot = self.planner.robot();
+        let mut robax = [0.0f64; 6];
+        let mut extax = [9e9f64; 6];
+        for (j, (v, ax)) in q.iter().zip(&robot.axes).enumerate() {
+            let shown = match ax.kind {
+                JointKind::Revolute => v.to_degrees(),
+                JointKind::Prismatic => v * 1e3,
+            };
+            if j < 6 {
+                robax[j] = shown;
+            } else if j < 12 {
+                extax[j - 6] = shown;
+            }
+        }
+        record(vec![nums(&robax), nums(&extax)])
+    }
+
+    fn robtarget_value(
+        &self,
+        q: &[f64],
+        tool: &Pose,
+        wobj: &WorkObject,
+    ) -> Result<Value, MotionFailure> {
+        let robot = self.planner.robot();
+        let flange = robot.fk(q).map_err(|e| MotionFailure::Rapid {
+            errno_name: "ERR_ROBLIMIT",
+            message: e.to_string(),
+        })?;
+        let tcp_world = self
+            .planner
+            .settings()
+            .base_in_world
+            .compose(&flange)
+            .compose(tool);
+        let target = wobj.object_in_world().inverse_compose(&tcp_world);
+        let conf = robot.conf(q).unwrap_or([0; 4]).map(f64::from);
+        Ok(record(vec![
+            nums(&target.position_mm()),
+            nums(&target.quat_wxyz()),
+            nums(&conf),
+            nums(&[9e9; 6]),
+        ]))
+    }
+
+    fn tool_wobj(
+        args: &Args<'_>,
+        named: bool,
+        default_tool: Pose,
+        default_wobj: WorkObject,
+    ) -> Result<(Pose, WorkObject), MotionFailure> {
+        let tool = match if named { args.named("Tool") } else { None } {
+            Some(v) => tool_data(v)?,
+            None => default_tool,
+        };
+        let wobj = match args.named("WObj") {
+            Some(v) => wobj_data(v)?,
+            None => default_wobj,
+        };
+        Ok((tool, wobj))
+    }
+}
+
+impl MotionPort for RapidMotion {
+    fn instruction(
+        &mut self,
+        request: &MotionRequest<'_>,
+        clock: &mut VirtualClock,
+    ) -> Result<(), MotionFailure> {
+        let args = Args(request.args);
+        match request.instruction {
+            "MoveAbsJ" | "MoveJ" | "MoveL" | "MoveC" => self.move_instruction(request, clock),
+            "ConfJ" => {
+                self.planner.modes.conf_j = args.named("Off").is_none();
+                Ok(())
+            }
+            "ConfL" => {
+                self.planner.modes.conf_l = args.named("Off").is_none();
+                Ok(())
+            }
+            "SingArea" => {
+                if args.named("LockAxis4").is_some() {
+                    return Err(unsupported("SingArea \\LockAxis4"));
+                }
+                self.planner.modes.sing_area_wrist = args.named("Wrist").is_some();
+                Ok(())
+            }
+            "VelSet" => {
+                let r = args.required();
+                let ovr = arg(&r, 0, "VelSet")?
+                    .as_f64()
+                    .ok_or_else(|| bad("VelSet Override"))?;
+                let max = arg(&r, 1, "VelSet")?
+                    .as_f64()
+                    .ok_or_else(|| bad("VelSet Max"))?;
+                if !(ovr > 0.0 && max > 0.0) {
+                    return Err(MotionFailure::Rapid {
+                        errno_name: "ERR_ARGVALERR",
+                        message: format!("VelSet {ovr}, {max}: both values must be positive"),
+                    });
+                }
+                self.planner.modes.vel_override_pct = ovr;
+                self.planner.modes.vel_max_m_s = max * 1e-3;
+                Ok(())
+            }
+            "AccSet" => {
+                let r = args.required();
+                let acc = arg(&r, 0, "AccSet")?
+                    .as_f64()
+                    .ok_or_else(|| bad("AccSet Acc"))?;
+                let ramp = arg(&r, 1, "AccSet")?
+                    .as_f64()
+                    .ok_or_else(|| bad("AccSet Ramp"))?;
+                // The controller clamps AccSet to at least 20 % and at most 100 %.
+                self.planner.modes.acc_pct = acc.clamp(20.0, 100.0);
+                self.planner.modes.ramp_pct = ramp.clamp(10.0, 100.0);
+                Ok(())
+            }
+            "WaitRob" => {
+                self.sync(clock);
+                Ok(())
+            }
+            other => Err(unsupported(other)),
+        }
+    }
+
+    fn function(
+        &mut self,
+        request: &MotionRequest<'_>,
+        clock: &mut VirtualClock,
+    ) -> Result<Value, MotionFailure> {
+        let args = Args(request.args);
+        match request.instruction {
+            "CRobT" | "CPos" => {
+                self.sync(clock);
+                let (tool, wobj) =
+                    Self::tool_wobj(&args, true, self.active_tool, self.active_wobj)?;
+                let q = self.planner.planned_end_joints();
+                let v = self.robtarget_value(&q, &tool, &wobj)?;
+                if request.instruction == "CPos" {
+                    return v
+                        .fields()
+                        .and_then(|f| f.first().cloned())
+                        .ok_or_else(|| bad("CPos"));
+                }
+                Ok(v)
+            }
+            "CJointT" => {
+                self.sync(clock);
+                let q = self.planner.planned_end_joints();
+                Ok(self.jointtarget_value(&q))
+            }
+            "CalcJointT" => {
+                let r = args.required();
+                let target = rob_target(arg(&r, 0, "CalcJointT")?)?;
+                let tool = tool_data(arg(&r, 1, "CalcJointT")?)?;
+                let wobj = match args.named("WObj") {
+                    Some(v) => wobj_data(v)?,
+                    None => WorkObject::WOBJ0,
+                };
+                let world = wobj.object_in_world().compose(&target.pose);
+                let flange = self
+                    .planner
+                    .settings()
+                    .base_in_world
+                    .inverse_compose(&world)
+                    .compose(&tool.inverse());
+                let seed = self.planner.planned_end_joints();
+                let robot = self.planner.robot();
+                let conf =
+                    matches!(robot.solver, crate::robot::IkSolver::Opw(_)).then_some(target.conf);
+                let q = robot
+                    .ik(
+                        &flange,
+                        &IkRequest {
+                            conf,
+                            seed: Some(&seed[..]),
+                        },
+                    )
+                    .map_err(|e| {
+                        let err = MotionError::from_ik(e, world.position_mm().map(|v| v * 1e-3));
+                        rapid_error(&err, format!("CalcJointT: {err}"))
+                    })?;
+                Ok(self.jointtarget_value(&q))
+            }
+            "CalcRobT" => {
+                let r = args.required();
+                let q = self.joint_target(arg(&r, 0, "CalcRobT")?)?;
+                let tool = tool_data(arg(&r, 1, "CalcRobT")?)?;
+                let wobj = match args.named("WObj") {
+                    Some(v) => wobj_data(v)?,
+                    None => WorkObject::WOBJ0,
+                };
+                self.robtarget_value(&q, &tool, &wobj)
+            }
+            other => Err(unsupported(other)),
+        }
+    }
+
+    fn wait_in_pos(&mut self, clock: &mut VirtualClock) {
+        self.sync(clock);
+    }
+
+    fn finish(&mut self, clock: &mut VirtualClock) -> Result<(), MotionFailure> {
+        let recorder = Arc::clone(&self.recorder);
+        let mut guard = match recorder.lock() {
+            Ok(g) => g,
+            Err(poisoned) => poisoned.into_inner(),
+        };
+        let end = self.planner.finish(clock.now_ns(), &mut *guard);
+        clock.advance_to(end);
+        Ok(())
+    }
+}
+
+/// The arguments of a request: required ones in order, optional ones by name.
+struct Args<'a>(&'a [MotionArg]);
+
+impl<'a> Args<'a> {
+    fn required(&self) -> Vec<&'a Value> {
+        self.0
+            .iter()
+            .filter(|a| a.name.is_none())
+            .map(|a| &a.value)
+            .collect()
+    }
+
+    fn named(&self, name: &str) -> Option<&'a Value> {
+        self.0
+            .iter()
+            .find(|a| {
+                a.name
+                    .as_deref()
+                    .is_some_and(|n| n.eq_ignore_ascii_case(name))
+            })
+            .map(|a| &a.value)
+    }
+}
+
+fn arg<'a>(
+    required: &[&'a Value],
+    i: usize,
+    instruction: &str,
+) -> Result<&'a Value, MotionFailure> {
+    required
+        .get(i)
+        .copied()
+        .ok_or_else(|| MotionFailure::Rapid {
+            errno_name: "ERR_ARGVALERR",
+            message: format!("{instruction}: missing argument {}", i + 1),
+        })
+}
+
+fn bad(what: &str) -> MotionFailure {
+    MotionFailure::Rapid {
+        errno_name: "ERR_ARGVALERR",
+        message: format!("{what} has an unexpected value"),
+    }
+}
+
+fn unsupported(what: &str) -> MotionFailure {
+    MotionFailure::Rapid {
+        errno_name: "ERR_ARGVALERR",
+        message: format!("{what} is not supported by the motion system yet"),
+    }
+}
+
+fn rapid_error(e: &MotionError, message: String) -> MotionFailure {
+    let errno_name = match e {
+        MotionError::InvalidArgument { .. }
+        | MotionError::InvalidCircle { .. }
+        | MotionError::AxisCount { .. } => "ERR_ARGVALERR",
+        _ => "ERR_ROBLIMIT",
+    };
+    MotionFailure::Rapid {
+        errno_name,
+        message,
+    }
+}
+
+fn pose_of(v: &Value, what: &str) -> Result<Pose, MotionFailure> {
+    let f = v.fields().ok_or_else(|| bad(what))?;
+    let trans = f
+        .first()
+        .and_then(Value::num_fields::<3>)
+        .ok_or_else(|| bad(what))?;
+    let rot = f
+        .get(1)
+        .and_then(Value::num_fields::<4>)
+        .ok_or_else(|| bad(what))?;
+    Pose::from_mm_wxyz(trans, rot).map_err(|e| MotionFailure::Rapid {
+        errno_name: "ERR_ARGVALERR",
+        message: format!("{what}: {e}"),
+    })
+}
+
+fn rob_target(v: &Value) -> Result<CartTarget, MotionFailure> {
+    let pose = pose_of(v, "robtarget")?;
+    let conf = v
+        .fields()
+        .and_then(|f| f.get(2))
+        .and_then(Value::num_fields::<4>)
+        .ok_or_else(|| bad("robtarget.robconf"))?;
+    Ok(CartTarget {
+        pose,
+        conf: conf.map(|c| c.round() as i32),
+    })
+}
+
+fn speed_data(v: &Value) -> Result<SpeedData, MotionFailure> {
+    let [v_tcp, v_ori, _, _] = v.num_fields::<4>().ok_or_else(|| bad("speeddata"))?;
+    Ok(SpeedData::from_rapid(v_tcp, v_ori))
+}
+
+fn zone_data(v: &Value) -> Result<ZoneData, MotionFailure> {
+    let f = v.fields().ok_or_else(|| bad("zonedata"))?;
+    let finep = f
+        .first()
+        .and_then(Value::as_bool)
+        .ok_or_else(|| bad("zonedata.finep"))?;
+    let n = |i: usize| {
+        f.get(i)
+            .and_then(Value::as_f64)
+            .ok_or_else(|| bad("zonedata"))
+    };
+    Ok(ZoneData::from_rapid(finep, n(1)?, n(2)?, n(4)?))
+}
+
+fn tool_data(v: &Value) -> Result<Pose, MotionFailure> {
+    let f = v.fields().ok_or_else(|| bad("tooldata"))?;
+    if f.first().and_then(Value::as_bool) == Some(false) {
+        return Err(unsupported("a stationary tool (tooldata.robhold = FALSE)"));
+    }
+    pose_of(
+        f.get(1).ok_or_else(|| bad("tooldata.tframe"))?,
+        "tooldata.tframe",
+    )
+}
+
+fn wobj_data(v: &Value) -> Result<WorkObject, MotionFailure> {
+    let f = v.fields().ok_or_else(|| bad("wobjdata"))?;
+    if f.first().and_then(Value::as_bool) == Some(true) {
+        return Err(unsupported(
+            "a robot-held work object (wobjdata.robhold = TRUE)",
+        ));
+    }
+    if f.get(1).and_then(Value::as_bool) == Some(false) {
+        return Err(unsupported(
+            "a work object moved by a mechanical unit (wobjdata.ufprog = FALSE)",
+        ));
+    }
+    Ok(WorkObject {
+        uframe: pose_of(
+            f.get(3).ok_or_else(|| bad("wobjdata.uframe"))?,
+            "wobjdata.uframe",
+        )?,
+        oframe: pose_of(
+            f.get(4).ok_or_else(|| bad("wobjdata.oframe"))?,
+            "wobjdata.oframe",
+        )?,
+    })
+}
+
+fn nums(values: &[f64]) -> Value {
+    // RAPID `num` is a 32-bit float; values round when stored.
+    Value::Record(values.iter().map(|v| Value::Num(*v as f32)).collect())
+}
+
+fn record(fields: Vec<Value>) -> Value {
+    Value::Record(fields.into_boxed_slice())
+}

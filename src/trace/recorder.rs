@@ -1,0 +1,194 @@
+//! The sink the CLI uses: trace CSV streaming, events, per-instruction times, plot data.
+
+use std::io;
+
+use serde::Serialize;
+
+use super::csv::CsvTrace;
+use super::file::AtomicFile;
+use super::plot::PlotData;
+use super::summary::{InstructionTime, ModelInfo, Summary};
+use crate::motion::{MotionEvent, MotionEventKind, MotionSample, MotionSink};
+
+/// What the recorder knows about a motion instruction: its name and `file:line`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct InstructionInfo {
+    pub instruction: String,
+    pub location: String,
+}
+
+/// One line of the events JSONL file.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct EventLine {
+    pub t_s: f64,
+    pub event: String,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub instruction: Option<String>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub location: Option<String>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub message: Option<String>,
+}
+
+/// Records a run.
+#[derive(Debug, Default)]
+pub struct Recorder {
+    csv: Option<CsvTrace<AtomicFile>>,
+    io_error: Option<io::Error>,
+    /// Instruction table indexed by the move id.
+    pub instructions: Vec<InstructionInfo>,
+    /// Motion events and the port's own lines (warnings, errors), in time order per source.
+    pub events: Vec<EventLine>,
+    starts: Vec<(u32, f64)>,
+    ends: Vec<(u32, f64)>,
+    failures: Vec<u32>,
+    pub plot: Option<PlotData>,
+    samples: u64,
+    last_t_s: f64,
+    path_length_m: f64,
+    last_pos: Option<nalgebra::Vector3<f64>>,
+}
+
+impl Recorder {
+    /// A recorder streaming the trace to `csv` (if any) and keeping plot data if `plot` is set.
+    pub fn new(csv: Option<CsvTrace<AtomicFile>>, plot: bool) -> Recorder {
+        Recorder {
+            csv,
+            plot: plot.then(PlotData::default),
+            ..Recorder::default()
+        }
+    }
+
+    /// Registers a motion instruction and returns its id for [`crate::motion::MoveCommand::id`].
+    pub fn register(&mut self, instruction: &str, location: String) -> u32 {
+        self.instructions.push(InstructionInfo {
+            instruction: instruction.to_string(),
+            location,
+        });
+        (self.instructions.len() - 1) as u32
+    }
+
+    /// Adds a line that does not come from the planner (instruction start, warning, error).
+    pub fn note(&mut self, t_s: f64, event: &str, id: Option<u32>, message: Option<String>) {
+        let info = id.and_then(|i| self.instructions.get(i as usize));
+        self.events.push(EventLine {
+            t_s,
+            event: event.to_string(),
+            instruction: info.map(|i| i.instruction.clone()),
+            location: info.map(|i| i.location.clone()),
+            message,
+        });
+    }
+
+    /// The first write error of the trace, if any.
+    pub fn take_error(&mut self) -> Option<io::Error> {
+        self.io_error.take()
+    }
+
+    /// Finishes the trace file (atomic rename).
+    pub fn commit_trace(&mut self) -> io::Result<()> {
+        if let Some(e) = self.io_error.take() {
+            return Err(e);
+        }
+        match self.csv.take() {
+            Some(csv) => csv.into_inner().commit(),
+            None => Ok(()),
+        }
+    }
+
+    /// The events as JSON lines, sorted by time (stable).
+    pub fn events_jsonl(&self) -> String {
+        let mut lines: Vec<&EventLine> = self.events.iter().collect();
+        lines.sort_by(|a, b| a.t_s.total_cmp(&b.t_s));
+        let mut out = String::new();
+        for l in lines {
+            if let Ok(s) = serde_json::to_string(l) {
+                out.push_str(&s);
+                out.push('\n');
+            }
+        }
+        out
+    }
+
+    /// The cycle-time summary.
+    pub fn summary(&self, model: ModelInfo) -> Summary {
+        let mut instructions: Vec<InstructionTime> = self
+            .starts
+            .iter()
+            .map(|&(id, start_s)| {
+                let info = self.instructions.get(id as usize);
+                let end_s = self
+                    .ends
+                    .iter()
+                    .find(|(i, _)| *i == id)
+                    .map_or(start_s, |(_, t)| *t);
+                InstructionTime {
+                    id,
+                    instruction: info.map_or_else(String::new, |i| i.instruction.clone()),
+                    location: info.map_or_else(String::new, |i| i.location.clone()),
+                    start_s,
+                    end_s,
+                    time_s: end_s - start_s,
+                    corner_path_failure: self.failures.contains(&id),
+                }
+            })
+            .collect();
+        for k in 0..instructions.len().saturating_sub(1) {
+            instructions[k].time_s = instructions[k + 1].start_s - instructions[k].start_s;
+        }
+        Summary {
+            total_time_s: self.last_t_s,
+            motion_time_s: instructions.iter().map(|i| i.time_s).sum(),
+            path_length_mm: self.path_length_m * 1e3,
+            samples: self.samples,
+            corner_path_failures: self.failures.len() as u32,
+            instructions,
+            model,
+        }
+    }
+}
+
+impl MotionSink for Recorder {
+    fn sample(&mut self, sample: &MotionSample) {
+        if let Some(csv) = &mut self.csv
+            && self.io_error.is_none()
+            && let Err(e) = csv.write(sample)
+        {
+            self.io_error = Some(e);
+        }
+        let p = sample.tcp.translation;
+        if let Some(last) = self.last_pos {
+            self.path_length_m += (p - last).norm();
+        }
+        self.last_pos = Some(p);
+        self.samples += 1;
+        self.last_t_s = sample.t_s;
+        if let Some(plot) = &mut self.plot {
+            plot.push(sample);
+        }
+    }
+
+    fn event(&mut self, event: &MotionEvent) {
+        let name = match event.kind {
+            MotionEventKind::MoveStart => {
+                self.starts.push((event.id, event.t_s));
+                "move_start"
+            }
+            MotionEventKind::ZoneEntered => "zone_entered",
+            MotionEventKind::FinePointReached => "fine_point_reached",
+            MotionEventKind::MoveEnd => {
+                self.ends.push((event.id, event.t_s));
+                "move_end"
+            }
+            MotionEventKind::CornerPathFailure => {
+                self.failures.push(event.id);
+                "corner_path_failure"
+            }
+        };
+        let message = (event.kind == MotionEventKind::CornerPathFailure).then(|| {
+            "warning: the next move was not ready in time; the fly-by point became a stop point"
+                .to_string()
+        });
+        self.note(event.t_s, name, Some(event.id), message);
+    }
+}
