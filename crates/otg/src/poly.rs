@@ -7,7 +7,7 @@
 use core::ops::{Add, Mul, Neg, Sub};
 
 /// Highest degree a [`Poly`] can hold.
-pub(crate) const MAX_DEGREE: usize = 8;
+pub(crate) const MAX_DEGREE: usize = 6;
 
 /// A polynomial `c[0] + c[1] x + ... + c[deg] x^deg` with a fixed-size coefficient array.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -154,7 +154,13 @@ impl Mul for Poly {
     type Output = Poly;
     fn mul(self, rhs: Poly) -> Poly {
         let mut p = Poly::ZERO;
-        // Degrees in this crate stay at six or below; the clamp only guards against misuse.
+        // Every family in this crate stays at degree six or below; the clamp only guards release
+        // builds against misuse, the assertion catches it in tests.
+        debug_assert!(
+            self.deg + rhs.deg <= MAX_DEGREE,
+            "degree {} too high",
+            self.deg + rhs.deg
+        );
         let deg = (self.deg + rhs.deg).min(MAX_DEGREE);
         for i in 0..=self.deg.min(MAX_DEGREE) {
             let ci = self.c[i];
