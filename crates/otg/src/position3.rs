@@ -96,9 +96,12 @@ fn solve_family(
     };
     let residual = final_position_poly(pb.start, &jerks, d, &n, cruise) - d3 * pb.target.p;
     let (lo, hi) = if lo <= hi { (lo, hi) } else { (hi, lo) };
-    let bound = residual.root_bound();
-    let lo = lo.max(-bound);
-    let hi = hi.min(bound);
+    let (lo, hi) = if lo.is_finite() && hi.is_finite() {
+        (lo, hi)
+    } else {
+        let bound = residual.root_bound();
+        (lo.max(-bound), hi.min(bound))
+    };
     let mut roots = Roots::new();
     residual.roots_in(lo, hi, &mut roots);
     let mut found = false;
@@ -298,22 +301,27 @@ pub(crate) fn step2(pb: &Problem, duration: f64) -> Option<Profile> {
         return Some(pr);
     }
     let mut out = First::new(duration);
-    for dir in directions(&pb.lim) {
+    // Any valid profile will do; trying the direction of the displacement first finds one sooner.
+    let mut dirs = directions(&pb.lim);
+    if pb.target.p < pb.start.p {
+        dirs.swap(0, 1);
+    }
+    for dir in dirs {
         if step2_cruise(pb, dir, duration, false, &mut out) {
             return out.found;
         }
     }
-    for dir in directions(&pb.lim) {
+    for dir in dirs {
         if step2_cruise(pb, dir, duration, true, &mut out) {
             return out.found;
         }
     }
-    for dir in directions(&pb.lim) {
+    for dir in dirs {
         if step2_udud_no_cruise(pb, dir, duration, &mut out) {
             return out.found;
         }
     }
-    for dir in directions(&pb.lim) {
+    for dir in dirs {
         if step2_uddu_free_hold(pb, dir, duration, &mut out) {
             return out.found;
         }
