@@ -17,7 +17,7 @@ fn options_for(path: &Path) -> CheckOptions {
     let mut opts = CheckOptions::default();
     if let Some(line) = text
         .lines()
-        .find_map(|l| l.strip_prefix("! check-options:"))
+        .find_map(|l| l.trim_start().strip_prefix("! check-options:"))
     {
         let packs: Vec<String> = line
             .split_whitespace()

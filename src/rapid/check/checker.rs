@@ -1420,6 +1420,16 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
             (t.dims == 0 && types.class(t.id) != ValueClass::NonValue)
                 .then(|| types.canonical(types.value_type(t.id)))
         };
+        // Whole arrays compare element by element (`WaitUntil flags = [TRUE, TRUE];`).
+        if matches!(op, BinaryOp::Eq | BinaryOp::Ne)
+            && lt.dims > 0
+            && lt.dims == rt.dims
+            && self.types.class(lt.id) == ValueClass::Value
+            && (self.types.same(lt.id, rt.id)
+                || (self.types.is_numeric(lt.id) && self.types.is_numeric(rt.id)))
+        {
+            return Ty::scalar(k.bool_);
+        }
         let (Some(l), Some(r)) = (value(lt, &self.types), value(rt, &self.types)) else {
             return self.bad_op(op, lt, rt, span);
         };

@@ -195,9 +195,23 @@ pub fn check_tasks_with(
         let mut c = checker::TaskChecker::new(bt, opts, &mut diags, &pers_with_init);
         c.collect(t);
         c.check_bodies(t);
-        program.tasks.push(c.finish(t.name.to_string()));
+        program.tasks.push(c.finish(t.name.clone()));
     }
+    // A system module shared by several tasks reports its problems once.
+    let mut seen = std::collections::HashSet::new();
+    diags.retain(|d| {
+        seen.insert((
+            d.code,
+            d.span.file,
+            d.span.start,
+            d.span.end,
+            d.message.clone(),
+        ))
+    });
     (program, diags)
 }
 
 pub use checker::signature_help;
+
+#[cfg(test)]
+mod tests;
