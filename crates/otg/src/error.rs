@@ -1,4 +1,7 @@
-//! The crate's error type.
+//! The crate's error type. Every variant names the offending field, DoF and value.
+
+// The variant fields are described by the variants' messages.
+#![allow(missing_docs)]
 
 /// Why a trajectory could not be calculated.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]

@@ -54,19 +54,33 @@ pub enum DurationDiscretization {
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(feature = "serde", serde(default))]
 pub struct Input {
+    /// Position at the start.
     pub current_position: Vec<f64>,
+    /// Velocity at the start.
     pub current_velocity: Vec<f64>,
+    /// Acceleration at the start (ignored with an infinite jerk limit).
     pub current_acceleration: Vec<f64>,
+    /// Position to reach (ignored by the velocity interface).
     pub target_position: Vec<f64>,
+    /// Velocity to arrive with.
     pub target_velocity: Vec<f64>,
+    /// Acceleration to arrive with (must be zero with an infinite jerk limit).
     pub target_acceleration: Vec<f64>,
+    /// Upper velocity limit, positive.
     pub max_velocity: Vec<f64>,
+    /// Upper acceleration limit, positive.
     pub max_acceleration: Vec<f64>,
+    /// Jerk limit, positive; `f64::INFINITY` for acceleration-limited profiles.
     pub max_jerk: Vec<f64>,
+    /// Lower velocity limit, negative; `None` for the negated maximum.
     pub min_velocity: Option<Vec<f64>>,
+    /// Lower acceleration limit, negative; `None` for the negated maximum.
     pub min_acceleration: Option<Vec<f64>>,
+    /// How the DoFs are coordinated in time.
     pub synchronization: Synchronization,
+    /// Position or velocity control.
     pub control_interface: ControlInterface,
+    /// Continuous durations or whole control cycles.
     pub duration_discretization: DurationDiscretization,
     /// Lower bound on the trajectory duration in seconds.
     pub minimum_duration: Option<f64>,

@@ -71,8 +71,11 @@ pub use trajectory::Trajectory;
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct DofState {
+    /// Position.
     pub position: f64,
+    /// Velocity.
     pub velocity: f64,
+    /// Acceleration.
     pub acceleration: f64,
 }
 
@@ -99,9 +102,13 @@ impl DofState {
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct DofLimits {
+    /// Upper velocity limit, positive.
     pub max_velocity: f64,
+    /// Lower velocity limit, negative.
     pub min_velocity: f64,
+    /// Upper acceleration limit, positive.
     pub max_acceleration: f64,
+    /// Lower acceleration limit, negative.
     pub min_acceleration: f64,
     /// `f64::INFINITY` gives acceleration-limited profiles.
     pub max_jerk: f64,

@@ -58,9 +58,13 @@ pub enum UpdateStatus {
 /// State for the next control cycle, written by [`Otg::update`].
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct Output {
+    /// Position at the end of this cycle.
     pub new_position: Vec<f64>,
+    /// Velocity at the end of this cycle.
     pub new_velocity: Vec<f64>,
+    /// Acceleration at the end of this cycle.
     pub new_acceleration: Vec<f64>,
+    /// Jerk in the phase at the end of this cycle.
     pub new_jerk: Vec<f64>,
     /// Time since the last calculation, in seconds.
     pub time_s: f64,
