@@ -134,7 +134,9 @@ fn plan(
             }
             _ => None,
         };
-        planner.push(cmd, false, 0, &mut rec).expect("move plans");
+        if let Err(e) = planner.push(cmd, false, 0, &mut rec) {
+            panic!("move {} ({:?} from {:?}) does not plan: {e:?}", cmd.id, cmd.kind, from.position_mm());
+        }
         let end_world = planner.planned_end_tcp(&cmd.tool).translation;
         planned.push(Planned {
             cmd: *cmd,
@@ -154,7 +156,12 @@ fn check(name: &str) {
         .join(format!("{name}.moves"));
     let text = std::fs::read_to_string(&file).expect("fixture");
     let (robot, start, sync, moves) = parse_moves(&text);
-    let (rec, planned, robot) = plan(robot, &start, sync, &moves);
+    check_run(name, robot, &start, sync, &moves);
+}
+
+/// The checks of [`check`] on a move list.
+fn check_run(name: &str, robot: RobotModel, start: &[f64], sync: PtpSync, moves: &[MoveCommand]) {
+    let (rec, planned, robot) = plan(robot, start, sync, moves);
     let dt = MotionSettings::default().cycle_s();
     let s = &rec.samples;
     assert!(s.len() > 10, "{name}: too few samples");
@@ -405,6 +412,20 @@ fn quaternion_rotation_is_slerped_on_lines() {
     // Reorientation of ~0.4 rad at 30 °/s bounds the duration from below.
     let angle = from.rotation.angle_to(&tilted);
     assert!(last.t_s >= angle / 30f64.to_radians());
+}
+
+/// Random programs (seeded) on both robots pass every check.
+#[test]
+fn random_programs() {
+    use rapidvc::motion::workload::{Workspace, random_moves};
+    for seed in 0..4 {
+        let irb = robot::default_robot();
+        let start = [0.0, 0.0, 0.0, 0.0, 90f64.to_radians(), 0.0];
+        check_run(&format!("irb120 seed {seed}"), irb, &start, PtpSync::Synchronous, &random_moves(&Workspace::IRB120, seed, 25));
+    }
+    let ur5 = robot::builtin("ur5").expect("ur5");
+    let home = ur5.home.to_vec();
+    check_run("ur5 seed 7", ur5, &home, PtpSync::Synchronous, &random_moves(&Workspace::UR5, 7, 25));
 }
 
 /// A fly-by point whose successor comes too late becomes a stop point with a warning event.

@@ -11,6 +11,7 @@ pub mod planner;
 pub mod port;
 mod segment;
 pub mod types;
+pub mod workload;
 
 pub use error::MotionError;
 pub use path::CartPath;
