@@ -12,7 +12,9 @@ use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use rapidvc::motion::workload::{Workspace, random_moves};
-use rapidvc::motion::{MotionEvent, MotionSample, MotionSettings, MotionSink, MoveCommand, Planner};
+use rapidvc::motion::{
+    MotionEvent, MotionSample, MotionSettings, MotionSink, MoveCommand, Planner,
+};
 use rapidvc::robot::{self, RobotModel};
 use rapidvc::trace::CsvTrace;
 
@@ -29,14 +31,20 @@ impl MotionSink for CsvSink {
 
 /// Plans and samples the program; returns the simulated duration in seconds.
 fn run(robot: &RobotModel, start: &[f64], moves: &[MoveCommand]) -> f64 {
-    let mut planner = Planner::new(robot.clone(), MotionSettings::default(), start).expect("planner");
+    let mut planner =
+        Planner::new(robot.clone(), MotionSettings::default(), start).expect("planner");
     planner.modes.conf_j = false;
     planner.modes.conf_l = false;
     let kinds = robot.axes.iter().map(|a| a.kind).collect();
-    let mut sink = CsvSink(CsvTrace::new(Vec::with_capacity(1 << 22), kinds).expect("header"), 0.0);
+    let mut sink = CsvSink(
+        CsvTrace::new(Vec::with_capacity(1 << 22), kinds).expect("header"),
+        0.0,
+    );
     let mut now = 0;
     for cmd in moves {
-        let o = planner.push(cmd, false, now, &mut sink).expect("the bench program plans");
+        let o = planner
+            .push(cmd, false, now, &mut sink)
+            .expect("the bench program plans");
         now = o.continue_at_ns;
     }
     planner.finish(now, &mut sink);
@@ -45,16 +53,26 @@ fn run(robot: &RobotModel, start: &[f64], moves: &[MoveCommand]) -> f64 {
 
 fn bench(c: &mut Criterion) {
     let cases = [
-        ("irb120", Workspace::IRB120, vec![0.0, 0.0, 0.0, 0.0, 90f64.to_radians(), 0.0]),
+        (
+            "irb120",
+            Workspace::IRB120,
+            vec![0.0, 0.0, 0.0, 0.0, 90f64.to_radians(), 0.0],
+        ),
         ("ur5", Workspace::UR5, Vec::new()),
     ];
     for (name, ws, start) in cases {
         let robot = robot::builtin(name).expect("robot");
-        let start = if start.is_empty() { robot.home.to_vec() } else { start };
+        let start = if start.is_empty() {
+            robot.home.to_vec()
+        } else {
+            start
+        };
         let moves = random_moves(&ws, 7, 200);
         let simulated = run(&robot, &start, &moves);
         eprintln!("{name}: 200 moves, {simulated:.3} s simulated at 4 ms");
-        c.bench_function(&format!("motion_200_moves_{name}"), |b| b.iter(|| black_box(run(&robot, &start, black_box(&moves)))));
+        c.bench_function(&format!("motion_200_moves_{name}"), |b| {
+            b.iter(|| black_box(run(&robot, &start, black_box(&moves))))
+        });
     }
 }
 

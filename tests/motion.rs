@@ -135,7 +135,12 @@ fn plan(
             _ => None,
         };
         if let Err(e) = planner.push(cmd, false, 0, &mut rec) {
-            panic!("move {} ({:?} from {:?}) does not plan: {e:?}", cmd.id, cmd.kind, from.position_mm());
+            panic!(
+                "move {} ({:?} from {:?}) does not plan: {e:?}",
+                cmd.id,
+                cmd.kind,
+                from.position_mm()
+            );
         }
         let end_world = planner.planned_end_tcp(&cmd.tool).translation;
         planned.push(Planned {
@@ -421,11 +426,23 @@ fn random_programs() {
     for seed in 0..4 {
         let irb = robot::default_robot();
         let start = [0.0, 0.0, 0.0, 0.0, 90f64.to_radians(), 0.0];
-        check_run(&format!("irb120 seed {seed}"), irb, &start, PtpSync::Synchronous, &random_moves(&Workspace::IRB120, seed, 25));
+        check_run(
+            &format!("irb120 seed {seed}"),
+            irb,
+            &start,
+            PtpSync::Synchronous,
+            &random_moves(&Workspace::IRB120, seed, 25),
+        );
     }
     let ur5 = robot::builtin("ur5").expect("ur5");
     let home = ur5.home.to_vec();
-    check_run("ur5 seed 7", ur5, &home, PtpSync::Synchronous, &random_moves(&Workspace::UR5, 7, 25));
+    check_run(
+        "ur5 seed 7",
+        ur5,
+        &home,
+        PtpSync::Synchronous,
+        &random_moves(&Workspace::UR5, 7, 25),
+    );
 }
 
 /// A fly-by point whose successor comes too late becomes a stop point with a warning event.

@@ -43,13 +43,23 @@ pub fn random_moves(ws: &Workspace, seed: u64, count: usize) -> Vec<MoveCommand>
         );
         Pose::new(p, down)
     };
-    let zones = [ZoneData::FINE, ZoneData::z(1.0), ZoneData::z(5.0), ZoneData::z(10.0), ZoneData::z(20.0), ZoneData::z(50.0)];
+    let zones = [
+        ZoneData::FINE,
+        ZoneData::z(1.0),
+        ZoneData::z(5.0),
+        ZoneData::z(10.0),
+        ZoneData::z(20.0),
+        ZoneData::z(50.0),
+    ];
     let speeds = [100.0, 200.0, 500.0, 1000.0];
     let mut out = Vec::with_capacity(count);
     let mut last = Pose::IDENTITY;
     for id in 0..count {
         let to = point(&mut rng);
-        let target = CartTarget { pose: to, conf: [0; 4] };
+        let target = CartTarget {
+            pose: to,
+            conf: [0; 4],
+        };
         // The first move is a joint move, so every circle starts from a point of the box.
         let pick = if id == 0 { 1 } else { rng.random_range(0..3) };
         let kind = match pick {
@@ -59,12 +69,19 @@ pub fn random_moves(ws: &Workspace, seed: u64, count: usize) -> Vec<MoveCommand>
                 // A circle point off the chord, so the three points span a circle.
                 let mid = (last.translation + to.translation) * 0.5;
                 let chord = to.translation - last.translation;
-                let side = chord.cross(&Vector3::z()).try_normalize(1e-9).unwrap_or(Vector3::x());
+                let side = chord
+                    .cross(&Vector3::z())
+                    .try_normalize(1e-9)
+                    .unwrap_or(Vector3::x());
                 let via = Pose::new(mid + side * (0.25 * chord.norm()).max(0.01), down);
                 MoveKind::Circular { via, to: target }
             }
         };
-        let zone = if id + 1 == count { ZoneData::FINE } else { zones[rng.random_range(0..zones.len())] };
+        let zone = if id + 1 == count {
+            ZoneData::FINE
+        } else {
+            zones[rng.random_range(0..zones.len())]
+        };
         out.push(MoveCommand {
             kind,
             speed: SpeedData::from_rapid(speeds[rng.random_range(0..speeds.len())], 500.0),

@@ -1,0 +1,65 @@
+//! RAPID programs that exercise the motion port through `rapidvc run`: errors catchable by
+//! `ERROR` handlers, current-position functions, the program pointer running ahead and the
+//! corner-path-failure warning.
+//!
+//! Each case is `tests/fixtures/motion_rapid/<case>.mod` with the expected TP output in
+//! `<case>.out` and, optionally, event names that must appear in the events file in `<case>.events`.
+
+use std::path::Path;
+use std::process::Command;
+
+fn check(name: &str) {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/motion_rapid");
+    let events = std::env::temp_dir().join(format!(
+        "rapidvc-motion-rapid-{name}-{}.jsonl",
+        std::process::id()
+    ));
+    let out = Command::new(env!("CARGO_BIN_EXE_rapidvc"))
+        .arg("run")
+        .arg(dir.join(format!("{name}.mod")))
+        .arg("--events")
+        .arg(&events)
+        .output()
+        .expect("rapidvc runs");
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{name}: {stderr}");
+    let expected =
+        std::fs::read_to_string(dir.join(format!("{name}.out"))).expect("expected output");
+    assert_eq!(
+        String::from_utf8_lossy(&out.stdout),
+        expected,
+        "{name}: TP output differs"
+    );
+    let log = std::fs::read_to_string(&events).expect("events written");
+    let _ = std::fs::remove_file(&events);
+    for line in log.lines() {
+        let v: serde_json::Value = serde_json::from_str(line).expect("events are JSON lines");
+        assert!(
+            v.get("t_s").and_then(serde_json::Value::as_f64).is_some(),
+            "{name}: event without time: {line}"
+        );
+    }
+    if let Ok(wanted) = std::fs::read_to_string(dir.join(format!("{name}.events"))) {
+        for event in wanted.lines().filter(|l| !l.trim().is_empty()) {
+            assert!(
+                log.contains(&format!("\"event\":\"{}\"", event.trim())),
+                "{name}: no `{event}` event in\n{log}"
+            );
+        }
+    }
+}
+
+#[test]
+fn errors_are_catchable() {
+    check("errors_are_catchable");
+}
+
+#[test]
+fn current_position() {
+    check("current_position");
+}
+
+#[test]
+fn corner_path_failure() {
+    check("corner_path_failure");
+}
