@@ -117,11 +117,16 @@ fn to_k(p: &Pose) -> k::Isometry3<f64> {
 
 fn numerical(name: &str, model: &RobotModel, urdf: &str, end_joint: &str, count: usize) {
     let mut rng = Pcg64Mcg::seed_from_u64(77);
-    let poses: Vec<Pose> = (0..count)
-        .map(|_| model.fk(&random_q(model, &mut rng)).unwrap())
-        .collect();
+    let originals: Vec<Vec<f64>> = (0..count).map(|_| random_q(model, &mut rng)).collect();
+    let poses: Vec<Pose> = originals.iter().map(|q| model.fk(q).unwrap()).collect();
     let seed = model.mid_range();
     let mut solver = model.numerical;
+    if let Ok(v) = std::env::var("IK_DAMPING") {
+        solver.damping = v.parse().unwrap();
+    }
+    if let Ok(v) = std::env::var("IK_NULL") {
+        solver.nullspace_gain = v.parse().unwrap();
+    }
     if let Ok(v) = std::env::var("IK_MAX_ITER") {
         solver.max_iterations = v.parse().unwrap();
     }
@@ -129,8 +134,16 @@ fn numerical(name: &str, model: &RobotModel, urdf: &str, end_joint: &str, count:
     let mut ok = 0;
     let mut iterations = 0;
     let mut restarts = 0;
-    for pose in &poses {
-        if let Ok(sol) = solver.solve(&model.chain, pose, &seed) {
+    for (pose, original) in poses.iter().zip(&originals) {
+        let result = solver.solve(&model.chain, pose, &seed);
+        if let (Err(e), true) = (&result, std::env::var("IK_DEBUG").is_ok()) {
+            let deg: Vec<String> = original
+                .iter()
+                .map(|v| format!("{:.1}", v.to_degrees()))
+                .collect();
+            println!("  failed {name}: {e} for q = [{}] deg", deg.join(", "));
+        }
+        if let Ok(sol) = result {
             let reached = model.fk(&sol.q).unwrap();
             if reached.distance_m(pose) <= 1e-6 && reached.angle_to_rad(pose) <= 1e-6 {
                 ok += 1;

@@ -189,3 +189,53 @@ fn planar_two_link_law_of_cosines() {
     assert!(two_link_ik(l1, l2, 0.1, 0.0).is_err());
     assert!(two_link_ik(l1, l2, f64::NAN, 0.0).is_err());
 }
+
+#[test]
+fn redundancy_resolution_moves_towards_the_seed() {
+    let model = robot::builtin("panda").unwrap();
+    let mut rng_q = [0.3, -0.5, 0.4, -2.0, 0.2, 1.8, 0.5];
+    let target = model.fk(&rng_q).unwrap();
+    // Seed away from the original joints: plain LM lands somewhere on the self-motion, the
+    // null-space pull then brings the solution closer to the seed without leaving the pose.
+    rng_q[0] += 0.4;
+    rng_q[2] -= 0.4;
+    let seed = rng_q;
+    let mut plain = model.numerical;
+    plain.nullspace_gain = 0.0;
+    let a = plain.solve(&model.chain, &target, &seed).unwrap().q;
+    let b = model
+        .numerical
+        .solve(&model.chain, &target, &seed)
+        .unwrap()
+        .q;
+    let dist = |q: &[f64]| {
+        q.iter()
+            .zip(&seed)
+            .map(|(x, y)| (x - y) * (x - y))
+            .sum::<f64>()
+    };
+    assert!(dist(&b) < dist(&a), "{} vs {}", dist(&b), dist(&a));
+    let reached = model.fk(&b).unwrap();
+    assert!(reached.distance_m(&target) <= 1e-6 && reached.angle_to_rad(&target) <= 1e-6);
+    // At the resolved solution the pull towards the seed has no component along the self-motion
+    // (the Jacobian's null vector), i.e. it is a stationary point of the distance on the self-motion.
+    let along_null = |q: &[f64]| {
+        let j = model.jacobian(q).unwrap();
+        let eig = (j.transpose() * &j).symmetric_eigen();
+        let k = eig.eigenvalues.imin();
+        let null = eig.eigenvectors.column(k);
+        let to_seed: Vec<f64> = seed.iter().zip(q).map(|(s, v)| s - v).collect();
+        null.iter()
+            .zip(&to_seed)
+            .map(|(a, b)| a * b)
+            .sum::<f64>()
+            .abs()
+    };
+    assert!(along_null(&b) < 1e-3, "{}", along_null(&b));
+    assert!(
+        along_null(&a) > 10.0 * along_null(&b),
+        "{} vs {}",
+        along_null(&a),
+        along_null(&b)
+    );
+}

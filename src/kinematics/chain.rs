@@ -337,6 +337,16 @@ impl Chain {
         Ok(self.fk_tf(q).to_pose())
     }
 
+    /// The joint that turns the whole chain about the base z axis through the origin, if the
+    /// first segment is such a joint (most arms); the numerical solver aims it at the target first.
+    pub(crate) fn base_yaw_joint(&self) -> Option<usize> {
+        let seg = self.segments.first()?;
+        let upright = (seg.pre.r * seg.axis.vector() - Vector3::z()).norm() < 1e-12;
+        let on_axis = seg.pre.p.x.abs() < 1e-12 && seg.pre.p.y.abs() < 1e-12;
+        (seg.kind == JointKind::Revolute && seg.multiplier == 1.0 && upright && on_axis)
+            .then_some(seg.joint)
+    }
+
     /// FK without checks; `q` must have `dof()` entries.
     #[inline]
     pub(crate) fn fk_tf(&self, q: &[f64]) -> Tf {

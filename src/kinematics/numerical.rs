@@ -6,8 +6,9 @@
 //! a limit whose step points outward is frozen (its Jacobian column removed) and the step is
 //! solved again; the result is clamped into the box. This is the exact solution of the damped
 //! least-squares problem restricted to the free joints, which is what a QP with bound constraints
-//! returns when no more than the frozen joints are active. Chains with more than six joints move
-//! towards the seed in the null space of `J` while far from the target (redundancy resolution).
+//! returns when no more than the frozen joints are active. For chains with more than six joints a
+//! converged solution then moves towards the seed in the null space of `J` while the pose stays
+//! within tolerance (redundancy resolution: the solution nearest the seed on its self-motion).
 //! When an attempt stalls, it restarts from a random joint vector drawn from a PCG generator with
 //! a fixed seed, so results are deterministic.
 
@@ -33,7 +34,8 @@ pub struct NumericalIk {
     pub max_restarts: usize,
     /// Constant part of the damping, `λ₀`.
     pub damping: f64,
-    /// Null-space gain towards the seed for redundant chains (0 disables it).
+    /// Redundancy resolution for chains with more than six joints: the gain of the null-space pull
+    /// towards the seed applied after convergence (0 disables it).
     pub nullspace_gain: f64,
     /// Seed of the restart generator.
     pub rng_seed: u64,
@@ -44,10 +46,10 @@ impl Default for NumericalIk {
         NumericalIk {
             tolerance_m: 1e-6,
             tolerance_rad: 1e-6,
-            max_iterations: 25,
+            max_iterations: 20,
             max_restarts: 200,
-            damping: 1e-3,
-            nullspace_gain: 0.1,
+            damping: 3e-2,
+            nullspace_gain: 0.5,
             rng_seed: 0x5eed_0f4a_9100,
         }
     }
@@ -105,6 +107,7 @@ impl NumericalIk {
         let mut iterations = 0;
         let mut cols = [Vector6::zeros(); MAX_DOF];
         let mut trial_cols = [Vector6::zeros(); MAX_DOF];
+        let yaw_joint = chain.base_yaw_joint();
         for attempt in 0..=self.max_restarts {
             if attempt == 0 {
                 q[..n].copy_from_slice(&home[..n]);
@@ -114,16 +117,33 @@ impl NumericalIk {
                     q[i] = rng.random_range(lo..=hi);
                 }
             }
+            // Turning the whole arm towards the target first saves most of the restarts; every
+            // other restart keeps its random axis 1 so the search stays diverse.
+            if let Some(j) = yaw_joint.filter(|_| attempt % 2 == 0) {
+                aim_at(chain, &mut q, n, j, target);
+            }
             let mut e = error_of(&chain.jacobian_tf(&q[..n], &mut cols));
             let mut err_sq = e.norm_squared();
             let mut lambda = self.damping;
-            for _ in 0..self.max_iterations {
+            let mut budget = self.max_iterations;
+            let mut it = 0;
+            while it < budget {
+                it += 1;
                 iterations += 1;
+                // An attempt that is already close keeps going: near singularities and limits the last
+                // digits come slowly, and a restart would throw the progress away.
+                if it == budget && err_sq < 1e-6 && budget < 4 * self.max_iterations {
+                    budget += self.max_iterations;
+                }
                 let (ep, er) = (e.fixed_rows::<3>(0).norm(), e.fixed_rows::<3>(3).norm());
                 if ep + er < best.0 + best.1 {
                     best = (ep, er);
                 }
                 if ep <= self.tolerance_m && er <= self.tolerance_rad {
+                    if n > 6 && self.nullspace_gain > 0.0 {
+                        iterations += self
+                            .resolve_redundancy(chain, target, &target_r, &mut q, &home, &mut cols);
+                    }
                     let mut out = JointVector::zeros(n);
                     out.copy_from_slice(&q[..n]);
                     return Ok(NumericalSolution {
@@ -132,7 +152,7 @@ impl NumericalIk {
                         restarts: attempt,
                     });
                 }
-                let dq = self.step(&cols, joints, n, lambda, &e, &q, &home, err_sq);
+                let dq = self.step(&cols, joints, n, lambda, &e, &q);
                 let mut trial = q;
                 for i in 0..n {
                     trial[i] = (q[i] + dq[i]).clamp(joints[i].min, joints[i].max);
@@ -161,7 +181,72 @@ impl NumericalIk {
         })
     }
 
-    /// One damped least-squares step with the active set of joint limits and the null-space term.
+    /// Redundancy resolution: moves a converged solution towards the seed within the null space of
+    /// the Jacobian while the pose stays within tolerance. Each step pulls along the self-motion,
+    /// then two Gauss–Newton corrections return to the target; a step that leaves the tolerance is
+    /// halved. At most eight steps: the pull halves the remaining distance each time. Returns the
+    /// iterations used.
+    fn resolve_redundancy(
+        &self,
+        chain: &Chain,
+        target: &Pose,
+        target_r: &nalgebra::Matrix3<f64>,
+        q: &mut [f64; MAX_DOF],
+        home: &[f64; MAX_DOF],
+        cols: &mut [Vector6<f64>; MAX_DOF],
+    ) -> usize {
+        let n = chain.dof();
+        let joints = chain.joints();
+        let free = [true; MAX_DOF];
+        let mut used = 0;
+        let mut dist = super::joints::distance_sq(&q[..n], &home[..n]);
+        let mut trial_cols = [Vector6::zeros(); MAX_DOF];
+        chain.jacobian_tf(&q[..n], cols);
+        let mut gain = self.nullspace_gain;
+        while used < 8 && gain > 1e-3 {
+            used += 1;
+            let mut dq = [0.0; MAX_DOF];
+            add_nullspace(cols, &free, n, 1e-9, home, q, gain, &mut dq);
+            let mut trial = *q;
+            for i in 0..n {
+                trial[i] = (q[i] + dq[i]).clamp(joints[i].min, joints[i].max);
+            }
+            let mut e = pose_error_r(
+                target,
+                target_r,
+                &chain.jacobian_tf(&trial[..n], &mut trial_cols),
+            );
+            for _ in 0..2 {
+                if let Some(y) = damped_solve(&trial_cols, &free, n, 1e-9, &e) {
+                    for i in 0..n {
+                        trial[i] =
+                            (trial[i] + trial_cols[i].dot(&y)).clamp(joints[i].min, joints[i].max);
+                    }
+                }
+                e = pose_error_r(
+                    target,
+                    target_r,
+                    &chain.jacobian_tf(&trial[..n], &mut trial_cols),
+                );
+            }
+            let trial_dist = super::joints::distance_sq(&trial[..n], &home[..n]);
+            let within = e.fixed_rows::<3>(0).norm() <= self.tolerance_m
+                && e.fixed_rows::<3>(3).norm() <= self.tolerance_rad;
+            if !within {
+                gain *= 0.5;
+                continue;
+            }
+            if trial_dist >= dist * (1.0 - 1e-6) {
+                break;
+            }
+            *q = trial;
+            dist = trial_dist;
+            std::mem::swap(cols, &mut trial_cols);
+        }
+        used
+    }
+
+    /// One damped least-squares step with the active set of joint limits.
     fn step(
         &self,
         cols: &[Vector6<f64>; MAX_DOF],
@@ -170,8 +255,6 @@ impl NumericalIk {
         lambda: f64,
         e: &Vector6<f64>,
         q: &[f64; MAX_DOF],
-        home: &[f64; MAX_DOF],
-        err_sq: f64,
     ) -> [f64; MAX_DOF] {
         let mut free = [true; MAX_DOF];
         let mut dq = [0.0; MAX_DOF];
@@ -181,18 +264,6 @@ impl NumericalIk {
             };
             for i in 0..n {
                 dq[i] = if free[i] { cols[i].dot(&y) } else { 0.0 };
-            }
-            if n > 6 && self.nullspace_gain > 0.0 && err_sq > 1e-6 {
-                add_nullspace(
-                    cols,
-                    &free,
-                    n,
-                    lambda,
-                    home,
-                    q,
-                    self.nullspace_gain,
-                    &mut dq,
-                );
             }
             // Freeze joints at a limit that the step pushes further out, then solve again.
             let mut changed = false;
@@ -218,6 +289,23 @@ impl NumericalIk {
         let tf = chain.fk_tf(q);
         Ok(pose_error_r(target, &target.rotation_matrix(), &tf))
     }
+}
+
+/// Turns joint `j` (a rotation about the base z axis) so that the tip's azimuth matches the target's.
+fn aim_at(chain: &Chain, q: &mut [f64; MAX_DOF], n: usize, j: usize, target: &Pose) {
+    let tip = chain.fk_tf(&q[..n]).p;
+    let t = target.translation;
+    if tip.x.hypot(tip.y) < 1e-3 || t.x.hypot(t.y) < 1e-3 {
+        return;
+    }
+    let spec = &chain.joints()[j];
+    let turn = super::opw::wrap_pi(t.y.atan2(t.x) - tip.y.atan2(tip.x));
+    let tau = std::f64::consts::TAU;
+    let aimed = [q[j] + turn, q[j] + turn - tau, q[j] + turn + tau]
+        .into_iter()
+        .find(|v| spec.within_limits(*v))
+        .unwrap_or(q[j] + turn);
+    q[j] = aimed.clamp(spec.min, spec.max);
 }
 
 /// A sampling range for restarts: the limits, or ±π (±1 m) where a limit is infinite.
