@@ -56,19 +56,20 @@ pub fn euler_zyx_to_matrix(z_rad: f64, y_rad: f64, x_rad: f64) -> Matrix3<f64> {
 
 /// The ZYX Euler angles `[z, y, x]` of a rotation matrix (see the module docs for ranges and gimbal lock).
 pub fn matrix_to_euler_zyx(r: &Matrix3<f64>) -> [f64; 3] {
-    let cy = r[(0, 0)].hypot(r[(1, 0)]);
+    let cy = (r[(0, 0)] * r[(0, 0)] + r[(1, 0)] * r[(1, 0)]).sqrt();
     // The clamp keeps a slightly non-orthogonal matrix from producing |sin y| > 1.
     let sy = (-r[(2, 0)]).clamp(-1.0, 1.0);
     let y = sy.atan2(cy);
-    if cy > GIMBAL_EPS {
-        let z = r[(1, 0)].atan2(r[(0, 0)]);
-        let x = r[(2, 1)].atan2(r[(2, 2)]);
-        [z, y, x]
+    let x = if cy > GIMBAL_EPS {
+        r[(2, 1)].atan2(r[(2, 2)])
     } else {
-        // With x = 0 the first column of the second row block reads (-sin z, cos z) for both signs of y.
-        let z = (-r[(0, 1)]).atan2(r[(1, 1)]);
-        [z, y, 0.0]
-    }
+        0.0
+    };
+    // z from the remaining pure z rotation `R · (Ry(y)·Rx(x))ᵀ`: it absorbs the error of x near
+    // gimbal lock, so the three angles always rebuild R to rounding.
+    let m = r * (rot_y(y) * rot_x(x)).transpose();
+    let z = m[(1, 0)].atan2(m[(0, 0)]);
+    [z, y, x]
 }
 
 /// The unit quaternion of `Rz(z) · Ry(y) · Rx(x)`, canonical.
