@@ -147,7 +147,7 @@ pub fn check_paths_with(paths: &[PathBuf], syntax_only: bool, opts: &CheckOption
                     .iter()
                     .take_while(|r| **r == roots[start])
                     .count();
-            let (_program, check_diags) = check_loaded(&units[start..end], &opts);
+            let (_program, check_diags) = check_loaded(&map, &units[start..end], &opts);
             diagnostics.extend(check_diags);
             start = end;
         }
