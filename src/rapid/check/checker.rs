@@ -2113,12 +2113,39 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
 
     // ------------------------------------------------------------------ finish
 
+    /// The name as written, recovered from an unknown-name diagnostic (its first backticked word).
+    fn bt_source_name(&self, d: &Diagnostic, key: &str) -> String {
+        d.message
+            .split('`')
+            .nth(1)
+            .map(str::to_string)
+            .unwrap_or_else(|| key.to_string())
+    }
+
     pub(super) fn finish(mut self, name: String) -> CheckedTask {
         let pending = std::mem::take(&mut self.pending_unknown);
-        for (key, _span, d) in pending {
-            if !self.signals.contains(&key) {
-                self.diags.push(d);
+        for (key, span, d) in pending {
+            if self.signals.contains(&key) {
+                continue;
             }
+            // An undeclared name that follows the I/O naming convention (`diStart`, `do_Grip`,
+            // `DI10_1`) is most likely a signal of the controller configuration: warn, do not fail.
+            let name = self.bt_source_name(&d, &key);
+            if let Some(kind) = signal_kind(&name) {
+                let ty = self.types.lookup(kind).unwrap_or(TypeId::ERROR);
+                self.signals.insert(&key, self.io_signals.len());
+                self.io_signals.push(IoSignal {
+                    name: name.clone(),
+                    ty,
+                    first_use: span,
+                });
+                self.diags.push(
+                    Diagnostic::warning("W0204", span, format!("`{name}` is not declared; it is taken to be an I/O signal ({kind}) of the controller configuration"))
+                        .with_help(format!("declare it (`VAR {kind} {name};`) if it is not a configured signal")),
+                );
+                continue;
+            }
+            self.diags.push(d);
         }
         if !self.modules.is_empty()
             && self.opts.require_main
@@ -2173,6 +2200,31 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
             locals: self.locals,
             local_types: self.local_types,
         }
+    }
+}
+
+/// The signal type an undeclared name suggests by the usual prefixes, if any.
+fn signal_kind(name: &str) -> Option<&'static str> {
+    let b = name.as_bytes();
+    if b.len() < 3 {
+        return None;
+    }
+    // After the prefix comes a separator, a digit or a capital letter (`diStart`, `DO_1`, `gi10`).
+    let next = b[2];
+    let boundary = next == b'_'
+        || next.is_ascii_digit()
+        || (next.is_ascii_uppercase() && b[1].is_ascii_lowercase());
+    if !boundary {
+        return None;
+    }
+    match [b[0].to_ascii_lowercase(), b[1].to_ascii_lowercase()] {
+        [b'd', b'i'] => Some("signaldi"),
+        [b'd', b'o'] => Some("signaldo"),
+        [b'a', b'i'] => Some("signalai"),
+        [b'a', b'o'] => Some("signalao"),
+        [b'g', b'i'] => Some("signalgi"),
+        [b'g', b'o'] => Some("signalgo"),
+        _ => None,
     }
 }
 

@@ -112,6 +112,10 @@ pub const CODES: &[(&str, &str)] = &[
     ),
     ("W0202", "no `main` procedure in a task"),
     ("W0203", "the program uses an option package"),
+    (
+        "W0204",
+        "an undeclared name with an I/O signal prefix (di, do, ai, ao, gi, go) is taken as a configured signal",
+    ),
 ];
 
 /// The description of a code, if the checker knows it.
