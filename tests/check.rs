@@ -49,7 +49,13 @@ fn files_in(dir: &str) -> Vec<PathBuf> {
     let mut paths: Vec<PathBuf> = std::fs::read_dir(dir)
         .expect("fixture folder")
         .map(|e| e.expect("fixture entry").path())
-        .filter(|p| p.is_file())
+        // Fixture folders (named like files) hold multi-task programs in controller-backup layout.
+        .filter(|p| {
+            p.is_file()
+                || p.file_name()
+                    .and_then(|n| n.to_str())
+                    .is_some_and(|n| n.starts_with('E') || n.starts_with('W'))
+        })
         .collect();
     paths.sort();
     paths

@@ -197,6 +197,37 @@ pub fn check_tasks_with(
         c.check_bodies(t);
         program.tasks.push(c.finish(t.name.clone()));
     }
+    // PERS data of the same name is one object shared by the tasks: its type must agree.
+    let mut shared: NameMap<(String, crate::rapid::ast::Span, String)> = NameMap::default();
+    for task in &program.tasks {
+        for d in &task.data {
+            if d.storage != Storage::Pers || d.task_local || d.local || d.ty.is_error() {
+                continue;
+            }
+            let ty = task.types.display(types::Ty {
+                id: task.types.canonical(d.ty.id),
+                dims: d.ty.dims,
+            });
+            match shared.get(&d.name) {
+                Some((first_ty, first_span, first_task)) if *first_ty != ty => {
+                    diags.push(
+                        Diagnostic::error(
+                            "E0315",
+                            d.decl,
+                            format!(
+                                "PERS `{}` is `{ty}` in task `{}` but `{first_ty}` in task `{first_task}`",
+                                d.name, task.name
+                            ),
+                        )
+                        .with_label(*first_span, "declared here")
+                        .with_help("persistents with the same name are one object in all tasks; use the same type, or `TASK PERS` for task-local data"),
+                    );
+                }
+                Some(_) => {}
+                None => shared.insert(&d.name, (ty, d.decl, task.name.clone())),
+            }
+        }
+    }
     // A system module shared by several tasks reports its problems once.
     let mut seen = std::collections::HashSet::new();
     diags.retain(|d| {
