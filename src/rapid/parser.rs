@@ -61,7 +61,8 @@ const MAX_DEPTH: u32 = 100;
 
 /// RAPID's operator priorities, lowest first (Technical reference manual, "Priority between
 /// operators"): `OR XOR NOT`, then `AND`, then comparisons, then `+ -`, then `* / DIV MOD`.
-/// Unary minus and plus bind tightest. Operators of equal priority associate to the left.
+/// Unary minus and plus bind tighter, components and elements (`a.x`, `a{i}`) tightest.
+/// Operators of equal priority associate to the left.
 static PRATT: LazyLock<PrattParser<Rule>> = LazyLock::new(|| {
     PrattParser::new()
         .op(Op::infix(Rule::op_or, Assoc::Left)
@@ -80,9 +81,23 @@ static PRATT: LazyLock<PrattParser<Rule>> = LazyLock::new(|| {
             | Op::infix(Rule::op_intdiv, Assoc::Left)
             | Op::infix(Rule::op_mod, Assoc::Left))
         .op(Op::prefix(Rule::op_neg) | Op::prefix(Rule::op_pos))
+        .op(Op::postfix(Rule::field) | Op::postfix(Rule::index))
 });
 
-static DETAIL: std::sync::Once = std::sync::Once::new();
+/// Serialises parses that need pest's error detail (expected literal tokens), a process-wide
+/// switch that costs a factor of about three when on: it is on only while one of these re-parses of
+/// a failed item runs, so messages are always detailed and successful parses stay fast.
+static DETAIL_LOCK: std::sync::Mutex<()> = std::sync::Mutex::new(());
+
+type ParseResult<'i> = Result<pest::iterators::Pairs<'i, Rule>, pest::error::Error<Rule>>;
+
+fn parse_detailed(rule: Rule, input: &str) -> ParseResult<'_> {
+    let _guard = DETAIL_LOCK.lock().unwrap_or_else(|e| e.into_inner());
+    pest::set_error_detail(true);
+    let result = RapidParser::parse(rule, input);
+    pest::set_error_detail(false);
+    result
+}
 
 /// One parsed file together with the task it belongs to (controller backups).
 #[derive(Debug, Clone, PartialEq)]
@@ -110,9 +125,6 @@ pub fn parse_sources(map: &SourceMap) -> (Vec<LoadedUnit>, Vec<Diagnostic>) {
 
 /// Parses the text of one file (one or several modules).
 pub fn parse_unit(file: FileId, text: &str) -> (SourceUnit, Vec<Diagnostic>) {
-    // Error detail (expected literal tokens) is a process-wide pest setting; it is only ever
-    // switched on, so messages never depend on what other threads do.
-    DETAIL.call_once(|| pest::set_error_detail(true));
     let mut p = TopParser {
         file,
         text,
@@ -210,7 +222,7 @@ impl<'t> TopParser<'t> {
 
     fn module(&mut self, start: usize) -> (Option<Module>, usize) {
         let text = self.text;
-        let (head, mut pos) = match RapidParser::parse(Rule::module_head, &text[start..]) {
+        let (head, mut pos) = match parse_detailed(Rule::module_head, &text[start..]) {
             Ok(mut pairs) => {
                 let pair = pairs.next().expect("module_head produces one pair");
                 let end = start + pair.as_span().end();
@@ -282,12 +294,16 @@ impl<'t> TopParser<'t> {
                         continue;
                     }
                     // No item parsed here: parse one alone to get its error.
-                    match RapidParser::parse(Rule::item, &text[pos..]) {
+                    match parse_detailed(Rule::item, &text[pos..]) {
                         Err(err) => {
                             let err_pos = pos + error_pos(&err);
                             let d = self.syntax_error(&err, pos);
                             self.diags.push(d);
-                            pos = self.recover(pos, err_pos);
+                            pos = if item_kind(text, pos) == ItemKind::Routine {
+                                self.recover_in_routine(err_pos)
+                            } else {
+                                self.recover(pos, err_pos)
+                            };
                         }
                         Ok(_) => {
                             // `items` and `item` disagree only if pest did; skip a token to progress.
@@ -310,6 +326,128 @@ impl<'t> TopParser<'t> {
             items,
         });
         (module, pos)
+    }
+
+    /// Goes on through a routine that failed at `err_pos`, statement by statement, to report
+    /// further errors in it; returns the position after its end (or before the next item). The
+    /// routine itself is left out of the tree. Block keywords (`ENDIF`, `ELSE`, `CASE …:`) are
+    /// skipped, since their opening statement may be the broken one; a new error is reported only
+    /// on a later line than the previous one, so that one mistake gives one message.
+    fn recover_in_routine(&mut self, err_pos: usize) -> usize {
+        const MAX_ERRORS_PER_ROUTINE: usize = 10;
+        let text = self.text;
+        let mut last_line = self.line_of(err_pos);
+        let mut reported = 1;
+        let mut pos = self.skip_statement(err_pos);
+        loop {
+            pos = skip_trivia(text, pos);
+            if pos >= text.len() {
+                return pos;
+            }
+            let word = word_at(text, pos);
+            let is = |k: &str| word.eq_ignore_ascii_case(k);
+            if is("ENDPROC") || is("ENDFUNC") || is("ENDTRAP") {
+                return pos + word.len();
+            }
+            if [
+                "PROC",
+                "FUNC",
+                "TRAP",
+                "MODULE",
+                "ENDMODULE",
+                "LOCAL",
+                "RECORD",
+                "ALIAS",
+                "TASK",
+            ]
+            .iter()
+            .any(|k| is(k))
+            {
+                return pos;
+            }
+            if [
+                "ENDIF", "ENDFOR", "ENDWHILE", "ENDTEST", "ELSE", "UNDO", "BACKWARD",
+            ]
+            .iter()
+            .any(|k| is(k))
+            {
+                pos += word.len();
+                continue;
+            }
+            if is("ELSEIF") || is("CASE") || is("DEFAULT") || is("ERROR") {
+                // Skip the clause head up to its `THEN`, `:` or the end of the line.
+                pos = clause_end(text, pos + word.len());
+                continue;
+            }
+            match parse_detailed(Rule::one_stmt, &text[pos..]) {
+                Ok(mut pairs) => {
+                    let end = pairs.next().map_or(0, |p| p.as_span().end());
+                    pos += end.max(1);
+                }
+                Err(err) => {
+                    let at = pos + error_pos(&err);
+                    let line = self.line_of(at);
+                    if line > last_line && reported < MAX_ERRORS_PER_ROUTINE {
+                        let d = self.syntax_error(&err, pos);
+                        self.diags.push(d);
+                        reported += 1;
+                        last_line = line;
+                    }
+                    pos = self.skip_statement(at.max(pos + 1));
+                }
+            }
+        }
+    }
+
+    fn line_of(&self, pos: usize) -> usize {
+        let pos = pos.min(self.text.len());
+        self.text.as_bytes()[..pos]
+            .iter()
+            .filter(|&&b| b == b'\n')
+            .count()
+    }
+
+    /// The position after the `;` that ends the statement around `pos`, or of the next block
+    /// or routine keyword if that comes first.
+    fn skip_statement(&self, pos: usize) -> usize {
+        const STOP: &[&str] = &[
+            "ENDPROC",
+            "ENDFUNC",
+            "ENDTRAP",
+            "ENDIF",
+            "ENDFOR",
+            "ENDWHILE",
+            "ENDTEST",
+            "ELSE",
+            "ELSEIF",
+            "CASE",
+            "DEFAULT",
+            "ERROR",
+            "UNDO",
+            "BACKWARD",
+            "PROC",
+            "FUNC",
+            "TRAP",
+            "MODULE",
+            "ENDMODULE",
+            "IF",
+            "FOR",
+            "WHILE",
+            "TEST",
+        ];
+        let text = self.text;
+        let mut p = pos;
+        while let Some((s, e)) = next_token(text, p) {
+            let tok = &text[s..e];
+            if tok == ";" {
+                return e;
+            }
+            if STOP.iter().any(|k| tok.eq_ignore_ascii_case(k)) {
+                return s;
+            }
+            p = e;
+        }
+        text.len()
     }
 
     /// Finds where to continue after an item starting at `start` failed at `err_pos`.
@@ -373,6 +511,22 @@ impl<'t> TopParser<'t> {
                 "`{word}` is a reserved word in RAPID and cannot be used as a name"
             ));
         }
+        // A missing `;` is reported where it belongs: after the last token of the previous line.
+        if expected.iter().any(|e| e == "`;`")
+            && let Some(prev) = previous_token_end(text, pos)
+            && text[prev..pos].contains('\n')
+        {
+            let line = text[..prev].bytes().filter(|&b| b == b'\n').count() + 1;
+            return Diagnostic::error(
+                "E0101",
+                self.span(prev, prev),
+                format!(
+                    "expected {}, found {found} on the next line",
+                    join_alternatives(&expected)
+                ),
+            )
+            .with_help(format!("add `;` at the end of line {line}"));
+        }
         let mut d = Diagnostic::error(
             "E0101",
             span,
@@ -382,6 +536,37 @@ impl<'t> TopParser<'t> {
             d = d.with_help("every statement and declaration ends with `;`");
         }
         d
+    }
+}
+
+/// The end of the last token before `pos`, skipping whitespace and `!` comments.
+fn previous_token_end(text: &str, pos: usize) -> Option<usize> {
+    let mut end = pos.min(text.len());
+    loop {
+        let trimmed = text[..end].trim_end();
+        if trimmed.is_empty() {
+            return None;
+        }
+        let line_start = trimmed.rfind('\n').map_or(0, |i| i + 1);
+        let line = &trimmed[line_start..];
+        // Cut a comment: the first `!` outside a string.
+        let mut in_string = false;
+        let mut cut = line.len();
+        for (i, c) in line.char_indices() {
+            match c {
+                '"' => in_string = !in_string,
+                '!' if !in_string => {
+                    cut = i;
+                    break;
+                }
+                _ => {}
+            }
+        }
+        let code = line[..cut].trim_end();
+        if !code.is_empty() {
+            return Some(line_start + code.len());
+        }
+        end = line_start;
     }
 }
 
@@ -440,6 +625,15 @@ fn expected_list(err: &pest::error::Error<Rule>) -> Vec<String> {
         }
     }
     // Where a statement may start, the statement keywords and "a name" are part of "a statement".
+    const STMT_START: &[&str] = &["`IF`", "`FOR`", "`WHILE`", "`TEST`", "`CONNECT`", "`EXIT`"];
+    if let Some(i) = out.iter().position(|e| STMT_START.contains(&e.as_str()))
+        && !out.iter().any(|e| e == "a statement")
+    {
+        out.insert(i, "a statement".to_owned());
+    }
+    if out.iter().any(|e| e == "an expression") {
+        out.retain(|e| e != "a name");
+    }
     if out.iter().any(|e| e == "a statement") {
         const STMT_KW: &[&str] = &[
             "`IF`",
@@ -470,12 +664,10 @@ fn rule_name(rule: Rule) -> Option<(u8, String)> {
     let s = |rank: u8, s: &str| Some((rank, s.to_owned()));
     match rule {
         ident | arg_name => s(1, "a name"),
-        expr | term | num | string | aggregate | paren | named | kw_true | kw_false => {
+        expr | num | string | aggregate | paren | call | kw_true | kw_false => {
             s(2, "an expression")
         }
-        semi => s(3, "`;`"),
-        assign_op | init => s(4, "`:=`"),
-        colon => s(3, "`:`"),
+        init => s(4, "`:=`"),
         op_add | op_sub | op_mul | op_div | op_intdiv | op_mod | op_le | op_ne | op_lt | op_ge
         | op_gt | op_eq | op_and | op_or | op_xor => s(7, "an operator"),
         item | data_decl | routine | record_decl | alias_decl => s(0, "a declaration or routine"),
@@ -499,8 +691,8 @@ fn rule_name(rule: Rule) -> Option<(u8, String)> {
         backward_part => s(4, "`BACKWARD`"),
         error_part => s(4, "`ERROR`"),
         undo_part => s(4, "`UNDO`"),
-        dims | open_dims | errnos | field | index | call_args | late_callee | opt_mark | target
-        | cond_mark => None,
+        dims | open_dims | errnos | field | index | late_callee | opt_mark | target => None,
+        one_stmt => s(2, "a statement"),
         other => {
             let name = format!("{other:?}");
             name.strip_prefix("kw_")
@@ -517,69 +709,76 @@ fn join_alternatives(items: &[String]) -> String {
     }
 }
 
-/// True for RAPID's reserved words.
+/// True for RAPID's reserved words (case-insensitive).
 pub fn is_keyword(word: &str) -> bool {
-    const KEYWORDS: &[&str] = &[
-        "ALIAS",
-        "AND",
-        "BACKWARD",
-        "CASE",
-        "CONNECT",
-        "CONST",
-        "DEFAULT",
-        "DIV",
-        "DO",
-        "ELSE",
-        "ELSEIF",
-        "ENDFOR",
-        "ENDFUNC",
-        "ENDIF",
-        "ENDMODULE",
-        "ENDPROC",
-        "ENDRECORD",
-        "ENDTEST",
-        "ENDTRAP",
-        "ENDWHILE",
-        "ERROR",
-        "EXIT",
-        "FALSE",
-        "FOR",
-        "FROM",
-        "FUNC",
-        "GOTO",
-        "IF",
-        "INOUT",
-        "LOCAL",
-        "MOD",
-        "MODULE",
-        "NOSTEPIN",
-        "NOT",
-        "NOVIEW",
-        "OR",
-        "PERS",
-        "PROC",
-        "RAISE",
-        "READONLY",
-        "RECORD",
-        "RETRY",
-        "RETURN",
-        "STEP",
-        "SYSMODULE",
-        "TASK",
-        "TEST",
-        "THEN",
-        "TO",
-        "TRAP",
-        "TRUE",
-        "TRYNEXT",
-        "UNDO",
-        "VAR",
-        "VIEWONLY",
-        "WHILE",
-        "WITH",
-        "XOR",
-    ];
-    KEYWORDS.iter().any(|k| k.eq_ignore_ascii_case(word))
+    if !(2..=9).contains(&word.len()) {
+        return false;
+    }
+    let mut buf = [0u8; 9];
+    for (b, c) in buf.iter_mut().zip(word.bytes()) {
+        *b = c.to_ascii_uppercase();
+    }
+    matches!(
+        &buf[..word.len()],
+        b"ALIAS"
+            | b"AND"
+            | b"BACKWARD"
+            | b"CASE"
+            | b"CONNECT"
+            | b"CONST"
+            | b"DEFAULT"
+            | b"DIV"
+            | b"DO"
+            | b"ELSE"
+            | b"ELSEIF"
+            | b"ENDFOR"
+            | b"ENDFUNC"
+            | b"ENDIF"
+            | b"ENDMODULE"
+            | b"ENDPROC"
+            | b"ENDRECORD"
+            | b"ENDTEST"
+            | b"ENDTRAP"
+            | b"ENDWHILE"
+            | b"ERROR"
+            | b"EXIT"
+            | b"FALSE"
+            | b"FOR"
+            | b"FROM"
+            | b"FUNC"
+            | b"GOTO"
+            | b"IF"
+            | b"INOUT"
+            | b"LOCAL"
+            | b"MOD"
+            | b"MODULE"
+            | b"NOSTEPIN"
+            | b"NOT"
+            | b"NOVIEW"
+            | b"OR"
+            | b"PERS"
+            | b"PROC"
+            | b"RAISE"
+            | b"READONLY"
+            | b"RECORD"
+            | b"RETRY"
+            | b"RETURN"
+            | b"STEP"
+            | b"SYSMODULE"
+            | b"TASK"
+            | b"TEST"
+            | b"THEN"
+            | b"TO"
+            | b"TRAP"
+            | b"TRUE"
+            | b"TRYNEXT"
+            | b"UNDO"
+            | b"VAR"
+            | b"VIEWONLY"
+            | b"WHILE"
+            | b"WITH"
+            | b"XOR"
+    )
 }
 
 fn item_kind(text: &str, start: usize) -> ItemKind {
@@ -613,6 +812,10 @@ fn is_ident_byte(b: u8) -> bool {
 /// Skips whitespace and `!` comments.
 pub(crate) fn skip_trivia(text: &str, mut pos: usize) -> usize {
     let bytes = text.as_bytes();
+    // Recovery may land inside a multi-byte character; move on to the next character.
+    while pos < bytes.len() && !text.is_char_boundary(pos) {
+        pos += 1;
+    }
     while pos < bytes.len() {
         match bytes[pos] {
             b' ' | b'\t' | b'\r' | b'\n' | 0x0C => pos += 1,
@@ -630,7 +833,7 @@ pub(crate) fn skip_trivia(text: &str, mut pos: usize) -> usize {
 /// The identifier-like word at `pos` (empty if none).
 fn word_at(text: &str, pos: usize) -> &str {
     let bytes = text.as_bytes();
-    if pos >= bytes.len() || !bytes[pos].is_ascii_alphabetic() {
+    if pos >= bytes.len() || !text.is_char_boundary(pos) || !bytes[pos].is_ascii_alphabetic() {
         return "";
     }
     let mut end = pos;
@@ -642,8 +845,11 @@ fn word_at(text: &str, pos: usize) -> &str {
 
 /// The end of the token starting at `pos`: a word, a number, a string (to its end or the end of
 /// the line) or one character.
-fn token_end(text: &str, pos: usize) -> usize {
+fn token_end(text: &str, mut pos: usize) -> usize {
     let bytes = text.as_bytes();
+    while pos < bytes.len() && !text.is_char_boundary(pos) {
+        pos += 1;
+    }
     if pos >= bytes.len() {
         return bytes.len();
     }
@@ -690,6 +896,24 @@ fn token_end(text: &str, pos: usize) -> usize {
 fn next_token(text: &str, pos: usize) -> Option<(usize, usize)> {
     let s = skip_trivia(text, pos);
     (s < text.len()).then(|| (s, token_end(text, s)))
+}
+
+/// The end of a clause head (`ELSEIF c THEN`, `CASE a, b:`, `DEFAULT:`, `ERROR (l)`): after its
+/// `THEN` or `:`, or at the end of the line.
+fn clause_end(text: &str, pos: usize) -> usize {
+    let stop = line_end(text, pos);
+    let mut p = pos;
+    while let Some((s, e)) = next_token(text, p) {
+        if s >= stop {
+            return s;
+        }
+        let tok = &text[s..e];
+        if tok == ":" || tok.eq_ignore_ascii_case("THEN") {
+            return e;
+        }
+        p = e;
+    }
+    text.len()
 }
 
 fn line_end(text: &str, pos: usize) -> usize {
@@ -757,8 +981,25 @@ impl<'d> Builder<'d> {
         Span::new(self.file, self.offset + s.start(), self.offset + s.end())
     }
 
-    fn ident(&self, pair: P<'_>) -> Ident {
-        Ident::new(pair.as_str(), self.span(&pair))
+    fn ident(&mut self, pair: P<'_>) -> Ident {
+        let span = self.span(&pair);
+        let name = pair.as_str();
+        if is_keyword(name) {
+            self.diags.push(
+                Diagnostic::error(
+                    "E0105",
+                    span,
+                    format!(
+                        "expected a name, found keyword `{}`",
+                        name.to_ascii_uppercase()
+                    ),
+                )
+                .with_help(format!(
+                    "`{name}` is a reserved word in RAPID and cannot be used as a name"
+                )),
+            );
+        }
+        Ident::new(name, span)
     }
 
     fn module_head(&mut self, pair: P<'_>) -> (Ident, Vec<ModuleAttr>) {
@@ -815,7 +1056,7 @@ impl<'d> Builder<'d> {
                 Rule::ident => idents.push(self.ident(p)),
                 Rule::dims => dims = self.dims(p),
                 Rule::init => {
-                    init = p.into_inner().nth(1).map(|e| self.expr(e));
+                    init = p.into_inner().next().map(|e| self.expr(e));
                 }
                 _ => {}
             }
@@ -1075,13 +1316,7 @@ impl<'d> Builder<'d> {
         let mut inner = pair.into_inner().filter(|p| {
             !matches!(
                 p.as_rule(),
-                Rule::semi
-                    | Rule::colon
-                    | Rule::assign_op
-                    | Rule::kw_then
-                    | Rule::kw_do
-                    | Rule::kw_from
-                    | Rule::kw_to
+                Rule::kw_then | Rule::kw_do | Rule::kw_from | Rule::kw_to
             )
         });
         let kind = match rule {
@@ -1291,16 +1526,16 @@ impl<'d> Builder<'d> {
                 Rule::opt_arg => {
                     let mut it = a.into_inner();
                     let name = self.ident(it.next().expect("grammar: optional name"));
-                    match it.next().map(|p| p.as_rule()) {
-                        Some(Rule::assign_op) => ArgKind::Optional {
+                    match it.next() {
+                        Some(p) if p.as_rule() == Rule::ident => ArgKind::Conditional {
                             name,
-                            value: it.next().map(|e| self.expr(e)),
+                            param: self.ident(p),
                         },
-                        Some(Rule::cond_mark) => ArgKind::Conditional {
+                        Some(e) => ArgKind::Optional {
                             name,
-                            param: self.ident(it.next().expect("grammar: conditional parameter")),
+                            value: Some(self.expr(e)),
                         },
-                        _ => ArgKind::Optional { name, value: None },
+                        None => ArgKind::Optional { name, value: None },
                     }
                 }
                 _ => {
@@ -1341,8 +1576,10 @@ impl<'d> Builder<'d> {
             let s = p.as_span();
             Span::new(file, offset + s.start(), offset + s.end())
         };
+        // The closures share the builder; pest calls them one at a time, so the borrows never overlap.
+        let cell = std::cell::RefCell::new(&mut *self);
         let e = PRATT
-            .map_primary(|p| self.term(p))
+            .map_primary(|p| cell.borrow_mut().atom(p))
             .map_prefix(|op, rhs| {
                 let unary = match op.as_rule() {
                     Rule::op_neg => UnaryOp::Neg,
@@ -1356,6 +1593,23 @@ impl<'d> Builder<'d> {
                         operand: Box::new(rhs),
                     },
                 }
+            })
+            .map_postfix(|base, op| {
+                let span = base.span.to(op_span(&op));
+                let kind = if op.as_rule() == Rule::field {
+                    let f = op.into_inner().next().expect("grammar: field name");
+                    ExprKind::Field {
+                        base: Box::new(base),
+                        field: cell.borrow_mut().ident(f),
+                    }
+                } else {
+                    let indices = op.into_inner().map(|e| cell.borrow_mut().expr(e)).collect();
+                    ExprKind::Index {
+                        base: Box::new(base),
+                        indices,
+                    }
+                };
+                Expr { kind, span }
             })
             .map_infix(|lhs, op, rhs| {
                 let bin = match op.as_rule() {
@@ -1389,13 +1643,6 @@ impl<'d> Builder<'d> {
         e
     }
 
-    fn term(&mut self, pair: P<'_>) -> Expr {
-        let mut it = pair.into_inner();
-        let atom = it.next().expect("grammar: atom");
-        let base = self.atom(atom);
-        self.postfix(base, it)
-    }
-
     fn atom(&mut self, pair: P<'_>) -> Expr {
         let span = self.span(&pair);
         let kind = match pair.as_rule() {
@@ -1415,21 +1662,13 @@ impl<'d> Builder<'d> {
                 let e = self.expr(inner);
                 return Expr { kind: e.kind, span };
             }
-            _ => {
+            Rule::call => {
                 let mut it = pair.into_inner();
-                let name = self.ident(it.next().expect("grammar: name"));
-                match it.next() {
-                    Some(call) => {
-                        let args = call
-                            .into_inner()
-                            .next()
-                            .map(|a| self.args(a))
-                            .unwrap_or_default();
-                        ExprKind::Call { name, args }
-                    }
-                    None => ExprKind::Name(name),
-                }
+                let name = self.ident(it.next().expect("grammar: function name"));
+                let args = it.next().map(|a| self.args(a)).unwrap_or_default();
+                ExprKind::Call { name, args }
             }
+            _ => ExprKind::Name(self.ident(pair)),
         };
         Expr { kind, span }
     }
