@@ -58,9 +58,13 @@ pub enum UpdateStatus {
 /// State for the next control cycle, written by [`Otg::update`].
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct Output {
+    /// Position at the end of this cycle.
     pub new_position: Vec<f64>,
+    /// Velocity at the end of this cycle.
     pub new_velocity: Vec<f64>,
+    /// Acceleration at the end of this cycle.
     pub new_acceleration: Vec<f64>,
+    /// Jerk in the phase at the end of this cycle.
     pub new_jerk: Vec<f64>,
     /// Time since the last calculation, in seconds.
     pub time_s: f64,
@@ -130,12 +134,13 @@ impl Otg {
             .then_some(self.delta_time_s);
 
         if input.synchronization == Synchronization::None {
-            let mut duration: f64 = 0.0;
-            for (dof, block) in self.blocks.iter().enumerate() {
-                let t = sync_time(std::slice::from_ref(block), min_duration, discrete);
-                let pr = fit(block, t, dof)?;
-                duration = duration.max(pr.duration());
-                trajectory.profiles.push(pr);
+            // Asynchronous: every DoF moves time-optimally. As in ruckig, a minimum duration only
+            // extends the trajectory as a whole (the DoFs wait at their targets) and durations are
+            // not discretised, since no DoF's own timing is adjusted.
+            let mut duration = min_duration;
+            for block in &self.blocks {
+                duration = duration.max(block.t_min);
+                trajectory.profiles.push(block.min);
             }
             trajectory.duration = duration;
             return Ok(());
