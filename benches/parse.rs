@@ -9,6 +9,7 @@ use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use rapidvc::rapid::ast::FileId;
 use rapidvc::rapid::check::{CheckOptions, check_loaded};
 use rapidvc::rapid::parser::{LoadedUnit, parse_unit};
+use rapidvc::rapid::source::SourceMap;
 
 const TARGET_BYTES: usize = 10 * 1024 * 1024;
 
@@ -81,6 +82,9 @@ fn generate() -> String {
 
 fn bench(c: &mut Criterion) {
     let text = generate();
+    let mut map = SourceMap::new();
+    let file = map.add("generated.mod", text.clone());
+    assert_eq!(file, FileId(0));
     let (unit, diags) = parse_unit(FileId(0), &text);
     assert!(
         diags.is_empty(),
@@ -92,7 +96,7 @@ fn bench(c: &mut Criterion) {
         task: None,
         unit,
     }];
-    let (_, check_diags) = check_loaded(&loaded, &CheckOptions::default());
+    let (_, check_diags) = check_loaded(&map, &loaded, &CheckOptions::default());
     assert!(
         check_diags.iter().all(|d| !d.is_error()),
         "generated module has checker errors: {:?}",
@@ -113,7 +117,7 @@ fn bench(c: &mut Criterion) {
                 task: None,
                 unit,
             }];
-            black_box(check_loaded(&loaded, &CheckOptions::default()))
+            black_box(check_loaded(&map, &loaded, &CheckOptions::default()))
         })
     });
     g.finish();
