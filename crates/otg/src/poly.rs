@@ -47,14 +47,29 @@ impl Poly {
         p
     }
 
+    #[inline]
     pub(crate) fn scale(self, k: f64) -> Poly {
         let mut p = self;
-        for c in p.c.iter_mut().take(self.deg + 1) {
+        // Coefficients above the degree are zero; scaling all of them lets the loop vectorise.
+        for c in p.c.iter_mut() {
             *c *= k;
         }
         p
     }
 
+    /// Whether this is the zero polynomial as built (degree 0 with a zero constant).
+    #[inline]
+    pub(crate) fn is_zero(&self) -> bool {
+        self.deg == 0 && self.c[0] == 0.0
+    }
+
+    /// Whether this is the constant one as built.
+    #[inline]
+    pub(crate) fn is_one(&self) -> bool {
+        self.deg == 0 && self.c[0] == 1.0
+    }
+
+    #[inline]
     pub(crate) fn eval(&self, x: f64) -> f64 {
         let mut acc = 0.0;
         for i in (0..=self.deg).rev() {
@@ -126,10 +141,11 @@ impl Poly {
 
 impl Add for Poly {
     type Output = Poly;
+    #[inline]
     fn add(self, rhs: Poly) -> Poly {
         let mut p = self;
         p.deg = self.deg.max(rhs.deg);
-        for i in 0..=rhs.deg {
+        for i in 0..=MAX_DEGREE {
             p.c[i] += rhs.c[i];
         }
         p
@@ -138,8 +154,14 @@ impl Add for Poly {
 
 impl Sub for Poly {
     type Output = Poly;
+    #[inline]
     fn sub(self, rhs: Poly) -> Poly {
-        self + (-rhs)
+        let mut p = self;
+        p.deg = self.deg.max(rhs.deg);
+        for i in 0..=MAX_DEGREE {
+            p.c[i] -= rhs.c[i];
+        }
+        p
     }
 }
 
@@ -152,27 +174,28 @@ impl Neg for Poly {
 
 impl Mul for Poly {
     type Output = Poly;
+    #[inline]
     fn mul(self, rhs: Poly) -> Poly {
-        let mut p = Poly::ZERO;
-        // Every family in this crate stays at degree six or below; the clamp only guards release
-        // builds against misuse, the assertion catches it in tests.
+        // Every family in this crate stays at degree six or below; terms above it are dropped in
+        // release builds, the assertion catches misuse in tests.
         debug_assert!(
             self.deg + rhs.deg <= MAX_DEGREE,
             "degree {} too high",
             self.deg + rhs.deg
         );
-        let deg = (self.deg + rhs.deg).min(MAX_DEGREE);
+        let mut p = Poly::ZERO;
+        p.deg = (self.deg + rhs.deg).min(MAX_DEGREE);
+        // Rows of zero coefficients are skipped: most products here involve sparse polynomials.
+        let top = rhs.deg;
         for i in 0..=self.deg.min(MAX_DEGREE) {
             let ci = self.c[i];
             if ci == 0.0 {
                 continue;
             }
-            let top = rhs.deg.min(MAX_DEGREE - i);
-            for (k, ck) in rhs.c[..=top].iter().enumerate() {
-                p.c[i + k] += ci * ck;
+            for k in 0..=top.min(MAX_DEGREE - i) {
+                p.c[i + k] += ci * rhs.c[k];
             }
         }
-        p.deg = deg;
         p
     }
 }

@@ -49,7 +49,7 @@ fn directions(lim: &Limits) -> [Dir; 2] {
 /// numerically non-zero residue keeps the long cruise from swamping the polynomial.
 fn final_position_poly(s: State, jerks: &[f64; 7], d: Poly, n: &[Poly; 7], cruise: bool) -> Poly {
     // Most families have d = 1; skip the products then.
-    let unit = d == Poly::constant(1.0);
+    let unit = d.is_one();
     let (mut a, mut v, mut p) = if unit {
         (
             Poly::constant(s.a),
@@ -65,13 +65,17 @@ fn final_position_poly(s: State, jerks: &[f64; 7], d: Poly, n: &[Poly; 7], cruis
             a = Poly::ZERO;
         }
         let ni = n[i];
-        if ni == Poly::ZERO {
+        if ni.is_zero() {
             continue;
         }
-        let n2 = ni * ni;
-        p = p + v * ni + a * n2 * 0.5 + n2 * ni * (jerks[i] / 6.0);
-        v = v + a * ni + n2 * (jerks[i] / 2.0);
-        a = a + ni * jerks[i];
+        // Nested (Horner) form of the constant-jerk integration: two products per state, and the
+        // velocity and acceleration are only carried while a later phase needs them.
+        let jn = ni * jerks[i];
+        p = p + ni * (v + ni * (a * 0.5 + jn * (1.0 / 6.0)));
+        if i < 6 {
+            v = v + ni * (a + jn * 0.5);
+            a = a + jn;
+        }
     }
     p
 }
@@ -88,8 +92,8 @@ fn solve_family(
     shape: Shape,
     out: &mut impl Sink,
 ) -> bool {
-    let cruise = n[3] != Poly::ZERO;
-    let d3 = if d == Poly::constant(1.0) {
+    let cruise = !n[3].is_zero();
+    let d3 = if d.is_one() {
         d
     } else {
         d * d * d
