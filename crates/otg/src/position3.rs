@@ -93,11 +93,7 @@ fn solve_family(
     out: &mut impl Sink,
 ) -> bool {
     let cruise = !n[3].is_zero();
-    let d3 = if d.is_one() {
-        d
-    } else {
-        d * d * d
-    };
+    let d3 = if d.is_one() { d } else { d * d * d };
     let residual = final_position_poly(pb.start, &jerks, d, &n, cruise) - d3 * pb.target.p;
     let (lo, hi) = if lo <= hi { (lo, hi) } else { (hi, lo) };
     let (lo, hi) = if lo.is_finite() && hi.is_finite() {
