@@ -6,7 +6,7 @@
 //! - numerical IK on UR5, IRB 120 (URDF chain) and Panda from the mid-range seed against `k`;
 //! - forward kinematics per call for 6 and 7 axes against `k`.
 //!
-//! Times are thread CPU time (Linux `schedstat`), not wall time: the benchmark machine is shared,
+//! Times are thread CPU time (`clock_gettime(CLOCK_THREAD_CPUTIME_ID)`), not wall time: the benchmark machine is shared,
 //! and CPU time is what a comparison between two solvers on the same machine should count.
 //! Success rates for the numerical solvers come from `examples/ik_stats.rs`.
 
@@ -23,11 +23,19 @@ use rs_opw_kinematics::kinematic_traits::Kinematics;
 /// Thread CPU time in nanoseconds.
 struct CpuTime;
 
+// Reading the thread CPU clock needs the libc call; it only writes the timespec we pass.
+#[allow(unsafe_code)]
 fn cpu_ns() -> u64 {
-    std::fs::read_to_string("/proc/thread-self/schedstat")
-        .ok()
-        .and_then(|s| s.split_whitespace().next().and_then(|v| v.parse().ok()))
-        .unwrap_or(0)
+    let mut ts = libc::timespec {
+        tv_sec: 0,
+        tv_nsec: 0,
+    };
+    // SAFETY: `ts` is a valid, writable timespec and CLOCK_THREAD_CPUTIME_ID exists on Linux.
+    let rc = unsafe { libc::clock_gettime(libc::CLOCK_THREAD_CPUTIME_ID, &mut ts) };
+    if rc != 0 {
+        return 0;
+    }
+    ts.tv_sec as u64 * 1_000_000_000 + ts.tv_nsec as u64
 }
 
 struct NsFormatter;

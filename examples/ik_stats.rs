@@ -17,12 +17,20 @@ use rand_pcg::Pcg64Mcg;
 use rapidvc::kinematics::Pose;
 use rapidvc::robot::{self, IkRequest, RobotModel};
 
-/// CPU time of this thread in ns (Linux `schedstat`), so a loaded machine does not inflate the figures.
+/// CPU time of this thread in ns, so a loaded machine does not inflate the figures.
+// Reading the thread CPU clock needs the libc call; it only writes the timespec we pass.
+#[allow(unsafe_code)]
 fn cpu_ns() -> u64 {
-    std::fs::read_to_string("/proc/thread-self/schedstat")
-        .ok()
-        .and_then(|s| s.split_whitespace().next().and_then(|v| v.parse().ok()))
-        .unwrap_or(0)
+    let mut ts = libc::timespec {
+        tv_sec: 0,
+        tv_nsec: 0,
+    };
+    // SAFETY: `ts` is a valid, writable timespec and CLOCK_THREAD_CPUTIME_ID exists on Linux.
+    let rc = unsafe { libc::clock_gettime(libc::CLOCK_THREAD_CPUTIME_ID, &mut ts) };
+    if rc != 0 {
+        return 0;
+    }
+    ts.tv_sec as u64 * 1_000_000_000 + ts.tv_nsec as u64
 }
 
 /// Wall and CPU time per item in µs for a closure run once over `count` items.
@@ -169,7 +177,11 @@ fn numerical(name: &str, model: &RobotModel, urdf: &str, end_joint: &str, count:
         arm.set_joint_positions_clamped(&seed);
         arm.update_transforms();
         use k::InverseKinematicsSolver;
-        if k_solver.solve(&arm, &to_k(pose)).is_ok() {
+        let result = k_solver.solve(&arm, &to_k(pose));
+        if let (Err(e), true) = (&result, std::env::var("IK_DEBUG").is_ok()) {
+            println!("  k failed {name}: {e}");
+        }
+        if result.is_ok() {
             let q = arm.joint_positions();
             let reached = model.fk(&q).unwrap();
             if reached.distance_m(pose) <= 1e-6 && reached.angle_to_rad(pose) <= 1e-6 {
