@@ -37,7 +37,7 @@ fn run(robot: &RobotModel, start: &[f64], moves: &[MoveCommand]) -> f64 {
     planner.modes.conf_l = false;
     let kinds = robot.axes.iter().map(|a| a.kind).collect();
     let mut sink = CsvSink(
-        CsvTrace::new(Vec::with_capacity(1 << 22), kinds).expect("header"),
+        CsvTrace::new(Vec::with_capacity(1 << 24), kinds).expect("header"),
         0.0,
     );
     let mut now = 0;

@@ -103,6 +103,11 @@ impl Planner {
             got: start_q.len(),
         })?;
         let dt = settings.cycle_s();
+        let mut robot = robot;
+        // Consecutive cycles are solved from each other's result: a tight tolerance keeps the
+        // numerical solver's residual far below what the jerk check of the samples can see.
+        robot.numerical.tolerance_m = robot.numerical.tolerance_m.min(1e-10);
+        robot.numerical.tolerance_rad = robot.numerical.tolerance_rad.min(1e-10);
         Ok(Planner {
             otg: Otg::new(dof, dt),
             traj: Trajectory::new(),
@@ -628,7 +633,7 @@ impl Planner {
         let q0 = self.rest_q;
         // Joint values along the path, chained nearest to the previous, for the speed law.
         let n_plan =
-            ((length / 0.002).max(theta / 0.5f64.to_radians()).ceil() as usize).clamp(16, 400);
+            ((length / 0.005).max(theta / 2f64.to_radians()).ceil() as usize).clamp(12, 120);
         let mut chain = Vec::with_capacity((n_plan + 1) * dof);
         chain.extend_from_slice(&q0);
         let mut prev = q0;

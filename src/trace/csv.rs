@@ -26,7 +26,7 @@ pub fn trace_header(dof: usize) -> String {
 pub struct CsvTrace<W: Write> {
     out: W,
     kinds: Vec<JointKind>,
-    line: String,
+    line: Vec<u8>,
 }
 
 impl<W: Write> CsvTrace<W> {
@@ -36,7 +36,7 @@ impl<W: Write> CsvTrace<W> {
         Ok(CsvTrace {
             out,
             kinds,
-            line: String::with_capacity(256),
+            line: Vec::with_capacity(256),
         })
     }
 
@@ -44,29 +44,29 @@ impl<W: Write> CsvTrace<W> {
     pub fn write(&mut self, s: &MotionSample) -> io::Result<()> {
         let l = &mut self.line;
         l.clear();
-        let _ = write!(l, "{:.6}", s.t_s);
+        push_fixed(l, s.t_s, 6);
         for (v, kind) in s.q.iter().zip(&self.kinds) {
             let shown = match kind {
                 JointKind::Revolute => v.to_degrees(),
                 JointKind::Prismatic => v * 1e3,
             };
-            let _ = write!(l, ",{:.6}", clean(shown));
+            l.push(b',');
+            push_fixed(l, shown, 6);
         }
         let p = s.tcp.position_mm();
         let q = s.tcp.quat_wxyz();
-        let _ = writeln!(
-            l,
-            ",{:.6},{:.6},{:.6},{:.9},{:.9},{:.9},{:.9},{:.6}",
-            clean(p[0]),
-            clean(p[1]),
-            clean(p[2]),
-            clean(q[0]),
-            clean(q[1]),
-            clean(q[2]),
-            clean(q[3]),
-            clean(s.tcp_speed_m_s * 1e3)
-        );
-        self.out.write_all(l.as_bytes())
+        for v in p {
+            l.push(b',');
+            push_fixed(l, v, 6);
+        }
+        for v in q {
+            l.push(b',');
+            push_fixed(l, v, 9);
+        }
+        l.push(b',');
+        push_fixed(l, s.tcp_speed_m_s * 1e3, 6);
+        l.push(b'\n');
+        self.out.write_all(l)
     }
 
     /// The writer back.
@@ -75,7 +75,87 @@ impl<W: Write> CsvTrace<W> {
     }
 }
 
-/// Prints `-0` as `0` so equal traces are equal text.
-fn clean(v: f64) -> f64 {
-    if v == 0.0 { 0.0 } else { v }
+/// Appends `v` with exactly `decimals` decimals (rounded half away from zero), without `-0`.
+///
+/// The trace has millions of numbers; this is several times faster than `format!("{:.6}")`.
+pub fn push_fixed(out: &mut Vec<u8>, v: f64, decimals: u32) {
+    const POW10: [u64; 10] = [
+        1,
+        10,
+        100,
+        1_000,
+        10_000,
+        100_000,
+        1_000_000,
+        10_000_000,
+        100_000_000,
+        1_000_000_000,
+    ];
+    let d = decimals.min(9) as usize;
+    let scaled = (v.abs() * POW10[d] as f64).round();
+    if !scaled.is_finite() || scaled >= 1e18 {
+        out.extend_from_slice(format!("{v:.d$}").as_bytes());
+        return;
+    }
+    let n = scaled as u64;
+    if v < 0.0 && n != 0 {
+        out.push(b'-');
+    }
+    let (int, frac) = (n / POW10[d], n % POW10[d]);
+    let mut digits = [0u8; 20];
+    let mut i = digits.len();
+    let mut x = int;
+    loop {
+        i -= 1;
+        digits[i] = b'0' + (x % 10) as u8;
+        x /= 10;
+        if x == 0 {
+            break;
+        }
+    }
+    out.extend_from_slice(&digits[i..]);
+    if d > 0 {
+        out.push(b'.');
+        let mut f = [b'0'; 9];
+        let mut x = frac;
+        for k in (0..d).rev() {
+            f[k] = b'0' + (x % 10) as u8;
+            x /= 10;
+        }
+        out.extend_from_slice(&f[..d]);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::push_fixed;
+
+    #[test]
+    fn fixed_decimals_match_the_standard_formatting() {
+        for (v, d) in [
+            (0.0, 6),
+            (-0.0000001, 6),
+            (1.5, 3),
+            (-2.26, 1),
+            (123.456789012, 6),
+            (0.7071067811, 9),
+            (-1e-9, 9),
+            (42.0, 0),
+        ] {
+            let mut bytes = Vec::new();
+            push_fixed(&mut bytes, v, d);
+            let s = String::from_utf8(bytes).expect("ASCII");
+            let expected = format!("{v:.*}", d as usize);
+            let expected = if expected
+                .trim_start_matches('-')
+                .chars()
+                .all(|c| c == '0' || c == '.')
+            {
+                expected.trim_start_matches('-').to_string()
+            } else {
+                expected
+            };
+            assert_eq!(s, expected, "{v} with {d} decimals");
+        }
+    }
 }
