@@ -221,24 +221,48 @@ pub(crate) fn step1(pb: &Problem, out: &mut Candidates) {
                 Poly::ZERO,
                 Poly::quadratic(-k / (2.0 * j), f.a / j, 1.0 / (2.0 * j)),
             ];
-            let span = au - ad;
-            let (lo, hi) = if span > 0.0 {
-                (0.0, span * 1.0000001)
-            } else {
-                (span * 1.0000001, 0.0)
-            };
-            solve_family(
-                pb,
-                jerks,
-                Poly::linear(0.0, 1.0),
-                n,
-                lo,
-                hi,
-                Shape::Uddu,
-                out,
-            );
+            if let Some((lo, hi)) = peak_difference_range(k, j, au, ad) {
+                solve_family(
+                    pb,
+                    jerks,
+                    Poly::linear(0.0, 1.0),
+                    n,
+                    lo,
+                    hi,
+                    Shape::Uddu,
+                    out,
+                );
+            }
         }
     }
+}
+
+/// For the UDDU families without acceleration plateau, where the peak accelerations are
+/// `a1 = (K / x + x) / 2` and `a5 = (K / x - x) / 2` with `x = a1 - a5`: the range of `x` in which
+/// both peaks can lie within their limits (`a_up` for the first, `a_down` for the second), or `None`
+/// if it is empty. Roots outside it would fail the limit check, so this saves building and solving
+/// the family's polynomial. The limits are relaxed far beyond the check's tolerance to stay safe.
+fn peak_difference_range(k: f64, j: f64, a_up: f64, a_down: f64) -> Option<(f64, f64)> {
+    // In the frame of the jerk's sign, y = |x| > 0, the first peak is at most `u` and the second at
+    // least `-d`: y^2 - 2 u y + K <= 0 and y^2 - 2 d y - K <= 0.
+    let sign = j.signum();
+    let u = (sign * a_up) * (1.0 + 1e-7) + 1e-9;
+    let d = (-sign * a_down) * (1.0 + 1e-7) + 1e-9;
+    let disc1 = u * u - k;
+    let disc2 = d * d + k;
+    if !(disc1 >= 0.0 && disc2 >= 0.0) {
+        return None;
+    }
+    let (r1, r2) = (disc1.sqrt(), disc2.sqrt());
+    // The stable forms of the smaller roots avoid cancellation when K is small.
+    let lo = (k / (u + r1)).max(-k / (d + r2)).max(0.0);
+    let hi = (u + r1).min(d + r2).min((u + d) * 1.0000001);
+    let margin = 1e-9 * (1.0 + hi.abs());
+    let (lo, hi) = ((lo - margin).max(0.0), hi + margin);
+    if !(lo <= hi) {
+        return None;
+    }
+    Some(if sign > 0.0 { (lo, hi) } else { (-hi, -lo) })
 }
 
 /// Velocity transition from `(v0, a0)` to `(v_target, 0)` with jerk `j` then `-j`, holding `a_lim`
@@ -535,9 +559,10 @@ fn step2_cruise(pb: &Problem, dir: Dir, duration: f64, udud: bool, out: &mut Fir
                 (x * f.a - a5) * (1.0 / j6),
             ],
         );
-        let span = (dir.a_up - dir.a_down) * 1.0000001;
-        let (lo, hi) = if span > 0.0 { (0.0, span) } else { (span, 0.0) };
-        solve_family(pb, jerks, x, n, lo, hi, shape, out)
+        match peak_difference_range(k, j, dir.a_up, dir.a_down) {
+            Some((lo, hi)) => solve_family(pb, jerks, x, n, lo, hi, shape, out),
+            None => false,
+        }
     } else {
         // a1^2 + a5^2 = R^2 on a rational circle chart; d = 1 + x^2.
         let r2 = j * dv + (s.a * s.a + f.a * f.a) / 2.0;
