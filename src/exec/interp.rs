@@ -180,14 +180,25 @@ impl<'p, 'c> Machine<'p, 'c> {
 
     // ---- errors -------------------------------------------------------------------------
 
+    /// The call stack, innermost first; deep stacks keep their 10 innermost and 10 outermost
+    /// calls with one entry saying how many were left out.
     pub(crate) fn stack(&self) -> Vec<StackEntry> {
-        let mut out = Vec::with_capacity(self.frames.len());
+        const KEEP: usize = 10;
+        let n = self.frames.len();
+        let mut out = Vec::with_capacity(n.min(2 * KEEP + 1));
         let mut span = self.cur_span;
-        for f in self.frames.iter().rev() {
-            out.push(StackEntry {
-                routine: self.prog.routines[f.routine as usize].name.clone(),
-                span,
-            });
+        for (k, f) in self.frames.iter().rev().enumerate() {
+            if n <= 2 * KEEP + 1 || k < KEEP || k >= n - KEEP {
+                out.push(StackEntry {
+                    routine: self.prog.routines[f.routine as usize].name.clone(),
+                    span,
+                });
+            } else if k == KEEP {
+                out.push(StackEntry {
+                    routine: format!("... {} more calls ...", n - 2 * KEEP),
+                    span: Span::default(),
+                });
+            }
             span = f.call_span;
         }
         out
@@ -664,11 +675,16 @@ impl<'p, 'c> Machine<'p, 'c> {
 
     pub(crate) fn exec_block(&mut self, b: &Block) -> R<Flow> {
         let mut i = 0;
+        // Set while statement `i` is being retried; its success resets the RETRY count.
+        let mut retried = false;
         while i < b.stmts.len() {
             let st = &b.stmts[i];
             match self.exec_stmt(st) {
                 Ok(Flow::Normal) => {
-                    self.retries = 0;
+                    if retried {
+                        self.retries = 0;
+                        retried = false;
+                    }
                     i += 1;
                 }
                 Ok(Flow::Goto(l)) => match b.labels.iter().find(|(id, _)| *id == l) {
@@ -677,8 +693,12 @@ impl<'p, 'c> Machine<'p, 'c> {
                 },
                 Ok(other) => return Ok(other),
                 Err(Unwind::Error(e)) => match self.handle_error(e)? {
-                    Flow::Retry => {}
-                    Flow::TryNext => i += 1,
+                    Flow::Retry => retried = true,
+                    Flow::TryNext => {
+                        self.retries = 0;
+                        retried = false;
+                        i += 1;
+                    }
                     other => return Ok(other),
                 },
                 Err(u) => return Err(u),

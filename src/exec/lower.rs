@@ -10,7 +10,7 @@ use super::builtins::{self, B, BuiltinSig};
 use super::ir::*;
 use super::types::{RecordDef, Ty, TyA, TypeRegistry};
 use super::value::Value;
-use crate::controller::SignalTable;
+use crate::controller::{SignalKind, SignalTable};
 use crate::rapid::ast::{self, ArgKind, BinaryOp, Expr, ExprKind, Ident, Span, StmtKind, UnaryOp};
 use crate::rapid::diag::Diagnostic;
 
@@ -920,7 +920,24 @@ impl Lowerer {
         self.coerce(ex, t, want, e.span)
     }
 
+    /// Signals are semi-value data: used where a number is expected they read the signal's value.
+    fn signal_value(ex: Ex, t: TyA) -> (Ex, TyA) {
+        let read = match t {
+            TyA { ty: Ty::Signal(k), dims: 0 } => match k {
+                SignalKind::Di => B::DInput,
+                SignalKind::Do => B::DOutput,
+                SignalKind::Ai => B::AInput,
+                SignalKind::Ao => B::AOutput,
+                SignalKind::Gi => B::GInput,
+                SignalKind::Go => B::GOutput,
+            },
+            _ => return (ex, t),
+        };
+        (Ex::Builtin(read, vec![BArg::Ex(ex)].into_boxed_slice()), TyA::NUM)
+    }
+
     fn coerce(&mut self, ex: Ex, from: TyA, to: TyA, span: Span) -> L<Ex> {
+        let (ex, from) = if to.is_numeric() { Self::signal_value(ex, from) } else { (ex, from) };
         if from == to || to.ty == Ty::Any || from.ty == Ty::Any && from.dims == to.dims {
             return Some(ex);
         }
@@ -1168,7 +1185,9 @@ impl Lowerer {
     ) -> L<(Ex, TyA)> {
         use BinaryOp as O;
         let arith = matches!(op, O::Add | O::Sub | O::Mul | O::Div | O::IntDiv | O::Mod);
-        let hint = if arith && expect == Some(TyA::DNUM) {
+        let is_agg = |e: &Expr| matches!(e.kind, ExprKind::Aggregate(_));
+        // Number literals in a dnum context are dnum; aggregates take the expected record type.
+        let hint = if arith && (expect == Some(TyA::DNUM) || is_agg(lhs) || is_agg(rhs)) {
             expect
         } else {
             None
@@ -1180,6 +1199,8 @@ impl Lowerer {
             hint
         };
         let (r, rt) = self.expr(rhs, rhint)?;
+        let (l, lt) = Self::signal_value(l, lt);
+        let (r, rt) = Self::signal_value(r, rt);
         let num = |t: TyA| t.is_numeric();
         let pos = |t: TyA| is_record(t, self.pos_ty);
         let ori = |t: TyA| is_record(t, self.orient_ty);
