@@ -17,7 +17,11 @@ fn location(map: &SourceMap, span: rapidvc::rapid::ast::Span) -> String {
     match map.get(span.file) {
         Some(f) => {
             let (lc, _) = map.line_col(span);
-            let name = f.path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+            let name = f
+                .path
+                .file_name()
+                .map(|n| n.to_string_lossy().into_owned())
+                .unwrap_or_default();
             format!("{name}:{}:{}", lc.line, lc.col)
         }
         None => "<BASE>".into(),
@@ -32,7 +36,12 @@ fn run_case(path: &Path) -> String {
     let (units, diags) = parse_sources(&map);
     let mut out = String::new();
     for d in diags.iter().filter(|d| d.is_error()) {
-        out.push_str(&format!("== syntax error {} at {}: {}\n", d.code, location(&map, d.span), d.message));
+        out.push_str(&format!(
+            "== syntax error {} at {}: {}\n",
+            d.code,
+            location(&map, d.span),
+            d.message
+        ));
     }
     if !out.is_empty() {
         return out;
@@ -43,10 +52,30 @@ fn run_case(path: &Path) -> String {
         Err(_) => IoConfig::default_with_signals(),
     };
     let signals = SignalTable::from_config(&config).expect("valid signal table");
+    let sources: Vec<_> = units.iter().map(|u| &u.unit).collect();
+    for d in exec::check(&sources, &signals)
+        .iter()
+        .filter(|d| d.is_error())
+    {
+        out.push_str(&format!(
+            "== check error {} at {}: {}\n",
+            d.code,
+            location(&map, d.span),
+            d.message
+        ));
+    }
+    if !out.is_empty() {
+        return out;
+    }
     let modules: Vec<_> = units.iter().flat_map(|u| &u.unit.modules).collect();
     let (program, diags) = exec::load(&modules, &signals);
     for d in diags.iter().filter(|d| d.is_error()) {
-        out.push_str(&format!("== load error {} at {}: {}\n", d.code, location(&map, d.span), d.message));
+        out.push_str(&format!(
+            "== load error {} at {}: {}\n",
+            d.code,
+            location(&map, d.span),
+            d.message
+        ));
     }
     let Some(program) = program else { return out };
     let script = std::fs::read_to_string(path.with_extension("tp")).unwrap_or_default();
@@ -55,7 +84,11 @@ fn run_case(path: &Path) -> String {
         max_instructions: 10_000_000,
         ..RunOptions::default()
     };
-    if let Some(n) = text.lines().next().and_then(|l| l.trim().strip_prefix("! max_instructions =")) {
+    if let Some(n) = text
+        .lines()
+        .next()
+        .and_then(|l| l.trim().strip_prefix("! max_instructions ="))
+    {
         options.max_instructions = n.trim().parse().expect("budget is a number");
     }
     let mut shown = Vec::new();
@@ -76,7 +109,11 @@ fn run_case(path: &Path) -> String {
                 out.push_str(&format!("   at {}\n", location(&map, span)));
             }
             for s in e.stack() {
-                out.push_str(&format!("   in {} at {}\n", s.routine, location(&map, s.span)));
+                out.push_str(&format!(
+                    "   in {} at {}\n",
+                    s.routine,
+                    location(&map, s.span)
+                ));
             }
         }
     }
@@ -90,12 +127,19 @@ fn check(path: &Path) -> Result<(), String> {
         std::fs::write(&expected_path, &actual).expect("write expected file");
         return Ok(());
     }
-    let expected = std::fs::read_to_string(&expected_path)
-        .map_err(|e| format!("{}: {e} (run with UPDATE_GOLDEN=1 to create it)", expected_path.display()))?;
+    let expected = std::fs::read_to_string(&expected_path).map_err(|e| {
+        format!(
+            "{}: {e} (run with UPDATE_GOLDEN=1 to create it)",
+            expected_path.display()
+        )
+    })?;
     if actual == expected {
         Ok(())
     } else {
-        Err(format!("{}:\n--- expected\n{expected}--- actual\n{actual}", path.display()))
+        Err(format!(
+            "{}:\n--- expected\n{expected}--- actual\n{actual}",
+            path.display()
+        ))
     }
 }
 
@@ -110,5 +154,11 @@ fn conformance_suite() {
     cases.sort();
     assert!(cases.len() >= 10, "the suite has one program per area");
     let failures: Vec<String> = cases.iter().filter_map(|c| check(c).err()).collect();
-    assert!(failures.is_empty(), "{} of {} cases differ:\n{}", failures.len(), cases.len(), failures.join("\n"));
+    assert!(
+        failures.is_empty(),
+        "{} of {} cases differ:\n{}",
+        failures.len(),
+        cases.len(),
+        failures.join("\n")
+    );
 }

@@ -7,7 +7,7 @@ MODULE NumericLoop
         VAR num t := 0;
         FOR i FROM 1 TO N DO
             t := i MOD 1000;
-            acc := (acc + t * t + 3 * i) MOD 65521;
+            acc := (acc + t * t + 3 * t) MOD 65521;
         ENDFOR
         TPWrite "numeric_loop " \Num:=acc;
     ENDPROC

@@ -112,7 +112,14 @@ pub fn run(args: RunArgs) -> ExitCode {
         None => String::new(),
     };
 
-    let report = super::check::check_paths(&args.paths, false);
+    // Syntax first; the checker then runs with the configured signals as known data.
+    let mut report = super::check::check_paths(&args.paths, true);
+    if !report.io_problem && report.errors() == 0 {
+        let sources: Vec<_> = report.units.iter().map(|u| &u.unit).collect();
+        let checked = exec::check(&sources, &signals);
+        report.diagnostics.extend(checked);
+        diag::sort(&mut report.diagnostics);
+    }
     for d in &report.diagnostics {
         eprintln!("{}", diag::render_text(d, &report.map));
     }

@@ -143,6 +143,23 @@ pub fn default_signals() -> Vec<SignalConfig> {
     out
 }
 
+/// The signals as an option package for the checker (`rapid::check`): the program may use them
+/// by name, and the checker says once that they come from the I/O configuration.
+pub fn checker_pack(table: &SignalTable) -> String {
+    let mut s = String::from(
+        "[pack]\nname = \"io\"\ntitle = \"I/O configuration of this run\"\nenable = \"these signals in the controller's I/O configuration (EIO.cfg)\"\n",
+    );
+    for sig in table.signals() {
+        // Signal names come from the TOML file; quote them as TOML strings.
+        let name = toml::Value::String(sig.name.clone());
+        s.push_str(&format!(
+            "[[data]]\nname = {name}\ntype = \"{}\"\nstorage = \"var\"\n",
+            sig.kind.rapid_type()
+        ));
+    }
+    s
+}
+
 #[derive(Debug, Clone, Default)]
 pub struct SignalTable {
     signals: Vec<Signal>,

@@ -366,7 +366,70 @@ impl<'p, 'c> Machine<'p, 'c> {
 
     // ---- expressions --------------------------------------------------------------------
 
+    /// Numeric evaluation without building `Value`s: literals, slots and num arithmetic stay in
+    /// registers; everything else goes through [`Machine::eval`].
+    #[inline]
     pub(crate) fn eval_num(&mut self, e: &Ex) -> R<f32> {
+        match e {
+            Ex::Lit(Value::Num(x)) => Ok(*x),
+            Ex::Local(i) => match &self.mem[self.base + *i as usize] {
+                Value::Num(x) => Ok(*x),
+                _ => self.eval_num_slow(e),
+            },
+            Ex::Global(g) => match &self.mem[*g as usize] {
+                Value::Num(x) => Ok(*x),
+                _ => self.eval_num_slow(e),
+            },
+            Ex::Bin(op, l, r) => match op {
+                Op::NumAdd => {
+                    let a = self.eval_num(l)?;
+                    let b = self.eval_num(r)?;
+                    self.check_num(a + b)
+                }
+                Op::NumSub => {
+                    let a = self.eval_num(l)?;
+                    let b = self.eval_num(r)?;
+                    self.check_num(a - b)
+                }
+                Op::NumMul => {
+                    let a = self.eval_num(l)?;
+                    let b = self.eval_num(r)?;
+                    self.check_num(a * b)
+                }
+                Op::NumDiv => {
+                    let a = self.eval_num(l)?;
+                    let b = self.eval_num(r)?;
+                    if b == 0.0 {
+                        return Err(self.rerr("ERR_DIVZERO", "division by zero"));
+                    }
+                    self.check_num(a / b)
+                }
+                Op::NumIntDiv | Op::NumMod => {
+                    let a = self.eval_num(l)?;
+                    let b = self.eval_num(r)?;
+                    let a = self.int_num(a)?;
+                    let b = self.int_num(b)?;
+                    if b == 0 {
+                        return Err(self.rerr("ERR_DIVZERO", "division by zero"));
+                    }
+                    Ok(if *op == Op::NumIntDiv { a / b } else { a % b } as f32)
+                }
+                _ => self.eval_num_slow(e),
+            },
+            Ex::Field(..) | Ex::Index(..) | Ex::RefParam(_) if e.is_place() => {
+                let p = self.place(e)?;
+                match self.get(&p) {
+                    Value::Num(x) => Ok(*x),
+                    Value::Dnum(x) => Ok(*x as f32),
+                    other => Err(self.type_bug("num", other)),
+                }
+            }
+            _ => self.eval_num_slow(e),
+        }
+    }
+
+    #[inline(never)]
+    fn eval_num_slow(&mut self, e: &Ex) -> R<f32> {
         match self.eval(e)? {
             Value::Num(x) => Ok(x),
             Value::Dnum(x) => Ok(x as f32),
@@ -374,7 +437,42 @@ impl<'p, 'c> Machine<'p, 'c> {
         }
     }
 
+    /// An integral num operand of DIV or MOD (within ±8388608, where num holds integers exactly).
+    #[inline]
+    fn int_num(&self, x: f32) -> R<i32> {
+        let i = x as i32;
+        if i as f32 == x && i.abs() <= 8_388_608 {
+            Ok(i)
+        } else {
+            self.int_operand(x as f64, 8_388_608.0).map(|v| v as i32)
+        }
+    }
+
+    #[inline]
     pub(crate) fn eval_f64(&mut self, e: &Ex) -> R<f64> {
+        match e {
+            Ex::Lit(Value::Dnum(x)) => Ok(*x),
+            Ex::Lit(Value::Num(x)) => Ok(*x as f64),
+            Ex::Local(i) => match &self.mem[self.base + *i as usize] {
+                Value::Num(x) => Ok(*x as f64),
+                Value::Dnum(x) => Ok(*x),
+                _ => self.eval_f64_slow(e),
+            },
+            Ex::Global(g) => match &self.mem[*g as usize] {
+                Value::Num(x) => Ok(*x as f64),
+                Value::Dnum(x) => Ok(*x),
+                _ => self.eval_f64_slow(e),
+            },
+            Ex::Bin(
+                Op::NumAdd | Op::NumSub | Op::NumMul | Op::NumDiv | Op::NumIntDiv | Op::NumMod,
+                ..,
+            ) => Ok(self.eval_num(e)? as f64),
+            _ => self.eval_f64_slow(e),
+        }
+    }
+
+    #[inline(never)]
+    fn eval_f64_slow(&mut self, e: &Ex) -> R<f64> {
         match self.eval(e)? {
             Value::Num(x) => Ok(x as f64),
             Value::Dnum(x) => Ok(x),
@@ -382,10 +480,26 @@ impl<'p, 'c> Machine<'p, 'c> {
         }
     }
 
+    #[inline]
     pub(crate) fn eval_bool(&mut self, e: &Ex) -> R<bool> {
-        match self.eval(e)? {
-            Value::Bool(b) => Ok(b),
-            other => Err(self.type_bug("bool", &other)),
+        match e {
+            Ex::Lit(Value::Bool(b)) => Ok(*b),
+            Ex::Bin(op @ (Op::Lt | Op::Le | Op::Gt | Op::Ge | Op::NumEq | Op::NumNe), l, r) => {
+                let a = self.eval_f64(l)?;
+                let b = self.eval_f64(r)?;
+                Ok(match op {
+                    Op::Lt => a < b,
+                    Op::Le => a <= b,
+                    Op::Gt => a > b,
+                    Op::Ge => a >= b,
+                    Op::NumEq => a == b,
+                    _ => a != b,
+                })
+            }
+            _ => match self.eval(e)? {
+                Value::Bool(b) => Ok(b),
+                other => Err(self.type_bug("bool", &other)),
+            },
         }
     }
 
@@ -453,6 +567,13 @@ impl<'p, 'c> Machine<'p, 'c> {
                     (_, other) => Err(self.type_bug("operand", &other)),
                 }
             }
+            Ex::Bin(
+                Op::NumAdd | Op::NumSub | Op::NumMul | Op::NumDiv | Op::NumIntDiv | Op::NumMod,
+                ..,
+            ) => Ok(Value::Num(self.eval_num(ex)?)),
+            Ex::Bin(Op::Lt | Op::Le | Op::Gt | Op::Ge | Op::NumEq | Op::NumNe, ..) => {
+                Ok(Value::Bool(self.eval_bool(ex)?))
+            }
             Ex::Bin(op, l, r) => self.binary(*op, l, r),
             Ex::Call(rid, bounds) => match self.call_user(*rid, bounds, self.cur_span)? {
                 Some(v) => Ok(v),
@@ -495,15 +616,21 @@ impl<'p, 'c> Machine<'p, 'c> {
         }
     }
 
+    #[inline]
     fn check_num(&self, x: f32) -> R<f32> {
         if x.is_finite() {
             Ok(x)
         } else {
-            Err(self.rerr(
-                "ERR_NUM_LIMIT",
-                format!("the result {x} is outside the range of num"),
-            ))
+            Err(self.num_limit(x))
         }
+    }
+
+    #[cold]
+    fn num_limit(&self, x: f32) -> Unwind {
+        self.rerr(
+            "ERR_NUM_LIMIT",
+            format!("the result {x} is outside the range of num"),
+        )
     }
 
     fn check_dnum(&self, x: f64) -> R<f64> {

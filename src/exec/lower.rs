@@ -923,7 +923,10 @@ impl Lowerer {
     /// Signals are semi-value data: used where a number is expected they read the signal's value.
     fn signal_value(ex: Ex, t: TyA) -> (Ex, TyA) {
         let read = match t {
-            TyA { ty: Ty::Signal(k), dims: 0 } => match k {
+            TyA {
+                ty: Ty::Signal(k),
+                dims: 0,
+            } => match k {
                 SignalKind::Di => B::DInput,
                 SignalKind::Do => B::DOutput,
                 SignalKind::Ai => B::AInput,
@@ -933,11 +936,18 @@ impl Lowerer {
             },
             _ => return (ex, t),
         };
-        (Ex::Builtin(read, vec![BArg::Ex(ex)].into_boxed_slice()), TyA::NUM)
+        (
+            Ex::Builtin(read, vec![BArg::Ex(ex)].into_boxed_slice()),
+            TyA::NUM,
+        )
     }
 
     fn coerce(&mut self, ex: Ex, from: TyA, to: TyA, span: Span) -> L<Ex> {
-        let (ex, from) = if to.is_numeric() { Self::signal_value(ex, from) } else { (ex, from) };
+        let (ex, from) = if to.is_numeric() {
+            Self::signal_value(ex, from)
+        } else {
+            (ex, from)
+        };
         if from == to || to.ty == Ty::Any || from.ty == Ty::Any && from.dims == to.dims {
             return Some(ex);
         }

@@ -87,6 +87,28 @@ pub fn load(modules: &[&ast::Module], signals: &SignalTable) -> (Option<Program>
     lower::lower_program(&all, signals)
 }
 
+/// Runs the checker on the program's units as one task, with the configured signals known to it
+/// as predefined data (an option package named `io`).
+pub fn check(units: &[&ast::SourceUnit], signals: &SignalTable) -> Vec<Diagnostic> {
+    use crate::rapid::check::{self, CheckOptions, TaskInput, builtins::BuiltinTable};
+    let pack = crate::controller::signals::checker_pack(signals);
+    let table = match BuiltinTable::with_extra_packs(&[("io.toml", &pack)]) {
+        Ok(t) => t,
+        Err(e) => {
+            return vec![Diagnostic::error(
+                "E1006",
+                ast::Span::default(),
+                format!("the signal table cannot be given to the checker: {e}"),
+            )];
+        }
+    };
+    let task = TaskInput {
+        name: check::DEFAULT_TASK.to_string(),
+        units: units.to_vec(),
+    };
+    check::check_tasks_with(&table, &[task], &CheckOptions::default()).1
+}
+
 /// Native stack for the interpreter thread: deep RAPID recursion must hit the call-depth limit,
 /// never the native stack.
 const INTERP_STACK_BYTES: usize = 512 << 20;

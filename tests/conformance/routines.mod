@@ -15,7 +15,7 @@ MODULE RoutinesArea
         Outer;
         Alt \left;
         Alt \right:=2;
-        Named b:=2, a:=1;
+        Named a:=1, b:=2;
         Late "one";
         Late "two";
         TPWrite "calls=" \Num:=calls;
