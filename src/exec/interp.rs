@@ -180,14 +180,25 @@ impl<'p, 'c> Machine<'p, 'c> {
 
     // ---- errors -------------------------------------------------------------------------
 
+    /// The call stack, innermost first; deep stacks keep their 10 innermost and 10 outermost
+    /// calls with one entry saying how many were left out.
     pub(crate) fn stack(&self) -> Vec<StackEntry> {
-        let mut out = Vec::with_capacity(self.frames.len());
+        const KEEP: usize = 10;
+        let n = self.frames.len();
+        let mut out = Vec::with_capacity(n.min(2 * KEEP + 1));
         let mut span = self.cur_span;
-        for f in self.frames.iter().rev() {
-            out.push(StackEntry {
-                routine: self.prog.routines[f.routine as usize].name.clone(),
-                span,
-            });
+        for (k, f) in self.frames.iter().rev().enumerate() {
+            if n <= 2 * KEEP + 1 || k < KEEP || k >= n - KEEP {
+                out.push(StackEntry {
+                    routine: self.prog.routines[f.routine as usize].name.clone(),
+                    span,
+                });
+            } else if k == KEEP {
+                out.push(StackEntry {
+                    routine: format!("... {} more calls ...", n - 2 * KEEP),
+                    span: Span::default(),
+                });
+            }
             span = f.call_span;
         }
         out
@@ -355,7 +366,70 @@ impl<'p, 'c> Machine<'p, 'c> {
 
     // ---- expressions --------------------------------------------------------------------
 
+    /// Numeric evaluation without building `Value`s: literals, slots and num arithmetic stay in
+    /// registers; everything else goes through [`Machine::eval`].
+    #[inline]
     pub(crate) fn eval_num(&mut self, e: &Ex) -> R<f32> {
+        match e {
+            Ex::Lit(Value::Num(x)) => Ok(*x),
+            Ex::Local(i) => match &self.mem[self.base + *i as usize] {
+                Value::Num(x) => Ok(*x),
+                _ => self.eval_num_slow(e),
+            },
+            Ex::Global(g) => match &self.mem[*g as usize] {
+                Value::Num(x) => Ok(*x),
+                _ => self.eval_num_slow(e),
+            },
+            Ex::Bin(op, l, r) => match op {
+                Op::NumAdd => {
+                    let a = self.eval_num(l)?;
+                    let b = self.eval_num(r)?;
+                    self.check_num(a + b)
+                }
+                Op::NumSub => {
+                    let a = self.eval_num(l)?;
+                    let b = self.eval_num(r)?;
+                    self.check_num(a - b)
+                }
+                Op::NumMul => {
+                    let a = self.eval_num(l)?;
+                    let b = self.eval_num(r)?;
+                    self.check_num(a * b)
+                }
+                Op::NumDiv => {
+                    let a = self.eval_num(l)?;
+                    let b = self.eval_num(r)?;
+                    if b == 0.0 {
+                        return Err(self.rerr("ERR_DIVZERO", "division by zero"));
+                    }
+                    self.check_num(a / b)
+                }
+                Op::NumIntDiv | Op::NumMod => {
+                    let a = self.eval_num(l)?;
+                    let b = self.eval_num(r)?;
+                    let a = self.int_num(a)?;
+                    let b = self.int_num(b)?;
+                    if b == 0 {
+                        return Err(self.rerr("ERR_DIVZERO", "division by zero"));
+                    }
+                    Ok(if *op == Op::NumIntDiv { a / b } else { a % b } as f32)
+                }
+                _ => self.eval_num_slow(e),
+            },
+            Ex::Field(..) | Ex::Index(..) | Ex::RefParam(_) if e.is_place() => {
+                let p = self.place(e)?;
+                match self.get(&p) {
+                    Value::Num(x) => Ok(*x),
+                    Value::Dnum(x) => Ok(*x as f32),
+                    other => Err(self.type_bug("num", other)),
+                }
+            }
+            _ => self.eval_num_slow(e),
+        }
+    }
+
+    #[inline(never)]
+    fn eval_num_slow(&mut self, e: &Ex) -> R<f32> {
         match self.eval(e)? {
             Value::Num(x) => Ok(x),
             Value::Dnum(x) => Ok(x as f32),
@@ -363,7 +437,42 @@ impl<'p, 'c> Machine<'p, 'c> {
         }
     }
 
+    /// An integral num operand of DIV or MOD (within ±8388608, where num holds integers exactly).
+    #[inline]
+    fn int_num(&self, x: f32) -> R<i32> {
+        let i = x as i32;
+        if i as f32 == x && i.abs() <= 8_388_608 {
+            Ok(i)
+        } else {
+            self.int_operand(x as f64, 8_388_608.0).map(|v| v as i32)
+        }
+    }
+
+    #[inline]
     pub(crate) fn eval_f64(&mut self, e: &Ex) -> R<f64> {
+        match e {
+            Ex::Lit(Value::Dnum(x)) => Ok(*x),
+            Ex::Lit(Value::Num(x)) => Ok(*x as f64),
+            Ex::Local(i) => match &self.mem[self.base + *i as usize] {
+                Value::Num(x) => Ok(*x as f64),
+                Value::Dnum(x) => Ok(*x),
+                _ => self.eval_f64_slow(e),
+            },
+            Ex::Global(g) => match &self.mem[*g as usize] {
+                Value::Num(x) => Ok(*x as f64),
+                Value::Dnum(x) => Ok(*x),
+                _ => self.eval_f64_slow(e),
+            },
+            Ex::Bin(
+                Op::NumAdd | Op::NumSub | Op::NumMul | Op::NumDiv | Op::NumIntDiv | Op::NumMod,
+                ..,
+            ) => Ok(self.eval_num(e)? as f64),
+            _ => self.eval_f64_slow(e),
+        }
+    }
+
+    #[inline(never)]
+    fn eval_f64_slow(&mut self, e: &Ex) -> R<f64> {
         match self.eval(e)? {
             Value::Num(x) => Ok(x as f64),
             Value::Dnum(x) => Ok(x),
@@ -371,10 +480,26 @@ impl<'p, 'c> Machine<'p, 'c> {
         }
     }
 
+    #[inline]
     pub(crate) fn eval_bool(&mut self, e: &Ex) -> R<bool> {
-        match self.eval(e)? {
-            Value::Bool(b) => Ok(b),
-            other => Err(self.type_bug("bool", &other)),
+        match e {
+            Ex::Lit(Value::Bool(b)) => Ok(*b),
+            Ex::Bin(op @ (Op::Lt | Op::Le | Op::Gt | Op::Ge | Op::NumEq | Op::NumNe), l, r) => {
+                let a = self.eval_f64(l)?;
+                let b = self.eval_f64(r)?;
+                Ok(match op {
+                    Op::Lt => a < b,
+                    Op::Le => a <= b,
+                    Op::Gt => a > b,
+                    Op::Ge => a >= b,
+                    Op::NumEq => a == b,
+                    _ => a != b,
+                })
+            }
+            _ => match self.eval(e)? {
+                Value::Bool(b) => Ok(b),
+                other => Err(self.type_bug("bool", &other)),
+            },
         }
     }
 
@@ -442,6 +567,13 @@ impl<'p, 'c> Machine<'p, 'c> {
                     (_, other) => Err(self.type_bug("operand", &other)),
                 }
             }
+            Ex::Bin(
+                Op::NumAdd | Op::NumSub | Op::NumMul | Op::NumDiv | Op::NumIntDiv | Op::NumMod,
+                ..,
+            ) => Ok(Value::Num(self.eval_num(ex)?)),
+            Ex::Bin(Op::Lt | Op::Le | Op::Gt | Op::Ge | Op::NumEq | Op::NumNe, ..) => {
+                Ok(Value::Bool(self.eval_bool(ex)?))
+            }
             Ex::Bin(op, l, r) => self.binary(*op, l, r),
             Ex::Call(rid, bounds) => match self.call_user(*rid, bounds, self.cur_span)? {
                 Some(v) => Ok(v),
@@ -484,15 +616,21 @@ impl<'p, 'c> Machine<'p, 'c> {
         }
     }
 
+    #[inline]
     fn check_num(&self, x: f32) -> R<f32> {
         if x.is_finite() {
             Ok(x)
         } else {
-            Err(self.rerr(
-                "ERR_NUM_LIMIT",
-                format!("the result {x} is outside the range of num"),
-            ))
+            Err(self.num_limit(x))
         }
+    }
+
+    #[cold]
+    fn num_limit(&self, x: f32) -> Unwind {
+        self.rerr(
+            "ERR_NUM_LIMIT",
+            format!("the result {x} is outside the range of num"),
+        )
     }
 
     fn check_dnum(&self, x: f64) -> R<f64> {
@@ -664,11 +802,16 @@ impl<'p, 'c> Machine<'p, 'c> {
 
     pub(crate) fn exec_block(&mut self, b: &Block) -> R<Flow> {
         let mut i = 0;
+        // Set while statement `i` is being retried; its success resets the RETRY count.
+        let mut retried = false;
         while i < b.stmts.len() {
             let st = &b.stmts[i];
             match self.exec_stmt(st) {
                 Ok(Flow::Normal) => {
-                    self.retries = 0;
+                    if retried {
+                        self.retries = 0;
+                        retried = false;
+                    }
                     i += 1;
                 }
                 Ok(Flow::Goto(l)) => match b.labels.iter().find(|(id, _)| *id == l) {
@@ -677,8 +820,12 @@ impl<'p, 'c> Machine<'p, 'c> {
                 },
                 Ok(other) => return Ok(other),
                 Err(Unwind::Error(e)) => match self.handle_error(e)? {
-                    Flow::Retry => {}
-                    Flow::TryNext => i += 1,
+                    Flow::Retry => retried = true,
+                    Flow::TryNext => {
+                        self.retries = 0;
+                        retried = false;
+                        i += 1;
+                    }
                     other => return Ok(other),
                 },
                 Err(u) => return Err(u),
