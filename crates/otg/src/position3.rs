@@ -183,6 +183,12 @@ pub(crate) fn step1(pb: &Problem, out: &mut Candidates) {
         {
             let k0 = (dv - (2.0 * au * au - s.a * s.a + f.a * f.a) / (2.0 * j)) / au;
             let h1 = Poly::quadratic(k0, 0.0, 1.0 / (j * au));
+            let slack = 1e-9 * (1.0 + f.a.abs());
+            let (lo, hi) = if j > 0.0 {
+                (acc_lo, acc_hi.min(f.a + slack))
+            } else {
+                (acc_lo.max(f.a - slack), acc_hi)
+            };
             let n = [
                 c((au - s.a) / j),
                 h1,
@@ -192,12 +198,20 @@ pub(crate) fn step1(pb: &Problem, out: &mut Candidates) {
                 Poly::ZERO,
                 Poly::linear(f.a / j, -1.0 / j),
             ];
-            solve_family(pb, jerks, c(1.0), n, acc_lo, acc_hi, Shape::Uddu, out);
+            if hold_can_be_nonnegative(k0, 1.0 / (j * au), lo, hi, au) {
+                solve_family(pb, jerks, c(1.0), n, acc_lo, acc_hi, Shape::Uddu, out);
+            }
         }
         // Second acceleration limit reached: x = a1.
         {
             let k0 = (dv - (-s.a * s.a - 2.0 * ad * ad + f.a * f.a) / (2.0 * j)) / ad;
             let h5 = Poly::quadratic(k0, 0.0, -1.0 / (j * ad));
+            let slack = 1e-9 * (1.0 + s.a.abs());
+            let (lo, hi) = if j > 0.0 {
+                (acc_lo.max(s.a - slack), acc_hi)
+            } else {
+                (acc_lo, acc_hi.min(s.a + slack))
+            };
             let n = [
                 Poly::linear(-s.a / j, 1.0 / j),
                 Poly::ZERO,
@@ -207,7 +221,9 @@ pub(crate) fn step1(pb: &Problem, out: &mut Candidates) {
                 h5,
                 c((f.a - ad) / j),
             ];
-            solve_family(pb, jerks, c(1.0), n, acc_lo, acc_hi, Shape::Uddu, out);
+            if hold_can_be_nonnegative(k0, -1.0 / (j * ad), lo, hi, ad) {
+                solve_family(pb, jerks, c(1.0), n, acc_lo, acc_hi, Shape::Uddu, out);
+            }
         }
         // No limit reached: x = a1 - a5, with a1 + a5 = K / x.
         {
@@ -235,6 +251,25 @@ pub(crate) fn step1(pb: &Problem, out: &mut Candidates) {
             }
         }
     }
+}
+
+/// For the step-1 families with one acceleration plateau, whose hold is `k0 + c x^2` (`c > 0`) in
+/// the free peak acceleration `x`: whether some `x` in `[lo, hi]` gives a hold that is not clearly
+/// negative. `[lo, hi]` already includes the end ramp's sign condition (an accepted profile has it to
+/// 1e-10 in acceleration); the hold may be negative by far more than any accepted rounding (a hold of
+/// `-h` at the plateau `a_plateau` changes the final velocity by `h |a_plateau|`).
+fn hold_can_be_nonnegative(k0: f64, c: f64, lo: f64, hi: f64, a_plateau: f64) -> bool {
+    if !(lo <= hi) || !(c > 0.0) {
+        // Nothing to exclude safely: let the family's solver decide.
+        return lo <= hi || !(c > 0.0);
+    }
+    let eps_h = 1e-6 * (1.0 + 1.0 / a_plateau.abs());
+    let m2 = (-k0 - eps_h) / c;
+    if !(m2 > 0.0) {
+        return true;
+    }
+    let m = m2.sqrt() * (1.0 - 1e-9);
+    lo <= -m || hi >= m
 }
 
 /// For the UDDU families without acceleration plateau, where the peak accelerations are
