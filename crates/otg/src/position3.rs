@@ -183,6 +183,12 @@ pub(crate) fn step1(pb: &Problem, out: &mut Candidates) {
         {
             let k0 = (dv - (2.0 * au * au - s.a * s.a + f.a * f.a) / (2.0 * j)) / au;
             let h1 = Poly::quadratic(k0, 0.0, 1.0 / (j * au));
+            let slack = 1e-9 * (1.0 + f.a.abs());
+            let (lo, hi) = if j > 0.0 {
+                (acc_lo, acc_hi.min(f.a + slack))
+            } else {
+                (acc_lo.max(f.a - slack), acc_hi)
+            };
             let n = [
                 c((au - s.a) / j),
                 h1,
@@ -192,12 +198,20 @@ pub(crate) fn step1(pb: &Problem, out: &mut Candidates) {
                 Poly::ZERO,
                 Poly::linear(f.a / j, -1.0 / j),
             ];
-            solve_family(pb, jerks, c(1.0), n, acc_lo, acc_hi, Shape::Uddu, out);
+            if hold_can_be_nonnegative(k0, 1.0 / (j * au), lo, hi, au) {
+                solve_family(pb, jerks, c(1.0), n, acc_lo, acc_hi, Shape::Uddu, out);
+            }
         }
         // Second acceleration limit reached: x = a1.
         {
             let k0 = (dv - (-s.a * s.a - 2.0 * ad * ad + f.a * f.a) / (2.0 * j)) / ad;
             let h5 = Poly::quadratic(k0, 0.0, -1.0 / (j * ad));
+            let slack = 1e-9 * (1.0 + s.a.abs());
+            let (lo, hi) = if j > 0.0 {
+                (acc_lo.max(s.a - slack), acc_hi)
+            } else {
+                (acc_lo, acc_hi.min(s.a + slack))
+            };
             let n = [
                 Poly::linear(-s.a / j, 1.0 / j),
                 Poly::ZERO,
@@ -207,7 +221,9 @@ pub(crate) fn step1(pb: &Problem, out: &mut Candidates) {
                 h5,
                 c((f.a - ad) / j),
             ];
-            solve_family(pb, jerks, c(1.0), n, acc_lo, acc_hi, Shape::Uddu, out);
+            if hold_can_be_nonnegative(k0, -1.0 / (j * ad), lo, hi, ad) {
+                solve_family(pb, jerks, c(1.0), n, acc_lo, acc_hi, Shape::Uddu, out);
+            }
         }
         // No limit reached: x = a1 - a5, with a1 + a5 = K / x.
         {
@@ -221,24 +237,67 @@ pub(crate) fn step1(pb: &Problem, out: &mut Candidates) {
                 Poly::ZERO,
                 Poly::quadratic(-k / (2.0 * j), f.a / j, 1.0 / (2.0 * j)),
             ];
-            let span = au - ad;
-            let (lo, hi) = if span > 0.0 {
-                (0.0, span * 1.0000001)
-            } else {
-                (span * 1.0000001, 0.0)
-            };
-            solve_family(
-                pb,
-                jerks,
-                Poly::linear(0.0, 1.0),
-                n,
-                lo,
-                hi,
-                Shape::Uddu,
-                out,
-            );
+            if let Some((lo, hi)) = peak_difference_range(k, j, au, ad) {
+                solve_family(
+                    pb,
+                    jerks,
+                    Poly::linear(0.0, 1.0),
+                    n,
+                    lo,
+                    hi,
+                    Shape::Uddu,
+                    out,
+                );
+            }
         }
     }
+}
+
+/// For the step-1 families with one acceleration plateau, whose hold is `k0 + c x^2` (`c > 0`) in
+/// the free peak acceleration `x`: whether some `x` in `[lo, hi]` gives a hold that is not clearly
+/// negative. `[lo, hi]` already includes the end ramp's sign condition (an accepted profile has it to
+/// 1e-10 in acceleration); the hold may be negative by far more than any accepted rounding (a hold of
+/// `-h` at the plateau `a_plateau` changes the final velocity by `h |a_plateau|`).
+fn hold_can_be_nonnegative(k0: f64, c: f64, lo: f64, hi: f64, a_plateau: f64) -> bool {
+    if !(lo <= hi) || !(c > 0.0) {
+        // Nothing to exclude safely: let the family's solver decide.
+        return lo <= hi || !(c > 0.0);
+    }
+    let eps_h = 1e-6 * (1.0 + 1.0 / a_plateau.abs());
+    let m2 = (-k0 - eps_h) / c;
+    if !(m2 > 0.0) {
+        return true;
+    }
+    let m = m2.sqrt() * (1.0 - 1e-9);
+    lo <= -m || hi >= m
+}
+
+/// For the UDDU families without acceleration plateau, where the peak accelerations are
+/// `a1 = (K / x + x) / 2` and `a5 = (K / x - x) / 2` with `x = a1 - a5`: the range of `x` in which
+/// both peaks can lie within their limits (`a_up` for the first, `a_down` for the second), or `None`
+/// if it is empty. Roots outside it would fail the limit check, so this saves building and solving
+/// the family's polynomial. The limits are relaxed far beyond the check's tolerance to stay safe.
+fn peak_difference_range(k: f64, j: f64, a_up: f64, a_down: f64) -> Option<(f64, f64)> {
+    // In the frame of the jerk's sign, y = |x| > 0, the first peak is at most `u` and the second at
+    // least `-d`: y^2 - 2 u y + K <= 0 and y^2 - 2 d y - K <= 0.
+    let sign = j.signum();
+    let u = (sign * a_up) * (1.0 + 1e-7) + 1e-9;
+    let d = (-sign * a_down) * (1.0 + 1e-7) + 1e-9;
+    let disc1 = u * u - k;
+    let disc2 = d * d + k;
+    if !(disc1 >= 0.0 && disc2 >= 0.0) {
+        return None;
+    }
+    let (r1, r2) = (disc1.sqrt(), disc2.sqrt());
+    // The stable forms of the smaller roots avoid cancellation when K is small.
+    let lo = (k / (u + r1)).max(-k / (d + r2)).max(0.0);
+    let hi = (u + r1).min(d + r2).min((u + d) * 1.0000001);
+    let margin = 1e-9 * (1.0 + hi.abs());
+    let (lo, hi) = ((lo - margin).max(0.0), hi + margin);
+    if !(lo <= hi) {
+        return None;
+    }
+    Some(if sign > 0.0 { (lo, hi) } else { (-hi, -lo) })
 }
 
 /// Velocity transition from `(v0, a0)` to `(v_target, 0)` with jerk `j` then `-j`, holding `a_lim`
@@ -535,9 +594,10 @@ fn step2_cruise(pb: &Problem, dir: Dir, duration: f64, udud: bool, out: &mut Fir
                 (x * f.a - a5) * (1.0 / j6),
             ],
         );
-        let span = (dir.a_up - dir.a_down) * 1.0000001;
-        let (lo, hi) = if span > 0.0 { (0.0, span) } else { (span, 0.0) };
-        solve_family(pb, jerks, x, n, lo, hi, shape, out)
+        match peak_difference_range(k, j, dir.a_up, dir.a_down) {
+            Some((lo, hi)) => solve_family(pb, jerks, x, n, lo, hi, shape, out),
+            None => false,
+        }
     } else {
         // a1^2 + a5^2 = R^2 on a rational circle chart; d = 1 + x^2.
         let r2 = j * dv + (s.a * s.a + f.a * f.a) / 2.0;
