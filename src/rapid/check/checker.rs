@@ -25,6 +25,8 @@ enum Root {
     ForVar,
     /// Predefined data that only the system writes.
     ReadOnly,
+    /// An unknown name, already reported; accepted everywhere so that errors do not cascade.
+    Unknown,
 }
 
 /// A resolved data name.
@@ -1213,7 +1215,7 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
             ExprKind::Name(n) => match self.lookup_data(cx, n) {
                 Ok(d) => Some((d.root, true)),
                 // Unknown names were reported by `expr`; do not add a second error.
-                Err(_) => Some((Root::Var, true)),
+                Err(_) => Some((Root::Unknown, true)),
             },
             ExprKind::Field { base, .. } | ExprKind::Index { base, .. } => {
                 self.place(cx, base).map(|(r, _)| (r, false))
@@ -2062,6 +2064,7 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
         let place = self.place(cx, value);
         let ok = match (p.mode, place) {
             (_, None) => false,
+            (_, Some((Root::Unknown, _))) => true,
             (Mode::Ref, Some(_)) => true,
             (Mode::Var, Some((r, _))) => matches!(
                 r,
@@ -2086,7 +2089,7 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
                 Mode::In => "a value",
             };
             let what = match place {
-                None => "a value",
+                None | Some((Root::Unknown, _)) => "a value",
                 Some((Root::Const, _)) => "a constant",
                 Some((Root::ForVar, _)) => "a FOR loop variable",
                 Some((Root::ReadOnly, _)) => "read-only data",
