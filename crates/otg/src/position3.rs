@@ -550,7 +550,16 @@ fn step2_cruise(pb: &Problem, dir: Dir, duration: f64, udud: bool, out: &mut Fir
                 Poly::linear(f.a / j6, -1.0 / j6),
             ],
         );
-        if solve_family(pb, jerks, one, n, acc_lo, acc_hi, shape, out) {
+        // The end ramps t4 = a5 / j4 and t6 = (af - a5) / j6 bound a5 on one side (see step 1).
+        let slack = 1e-9 * (1.0 + f.a.abs());
+        let (lo, hi) = match (udud, j > 0.0) {
+            (false, true) => (acc_lo, acc_hi.min(f.a + slack).min(slack)),
+            (false, false) => (acc_lo.max(f.a - slack).max(-slack), acc_hi),
+            (true, _) => (acc_lo, acc_hi),
+        };
+        if hold_can_be_nonnegative((dv - c0) / au, -c2 / au, lo, hi, au)
+            && solve_family(pb, jerks, one, n, acc_lo, acc_hi, shape, out)
+        {
             return true;
         }
     }
@@ -572,7 +581,16 @@ fn step2_cruise(pb: &Problem, dir: Dir, duration: f64, udud: bool, out: &mut Fir
                 c((f.a - a5_lim) / j6),
             ],
         );
-        if solve_family(pb, jerks, one, n, acc_lo, acc_hi, shape, out) {
+        // The start ramps t0 = (a1 - a0) / j and t2 = a1 / j bound a1 on one side.
+        let slack = 1e-9 * (1.0 + s.a.abs());
+        let (lo, hi) = if j > 0.0 {
+            (acc_lo.max(s.a - slack).max(-slack), acc_hi)
+        } else {
+            (acc_lo, acc_hi.min(s.a + slack).min(slack))
+        };
+        if hold_can_be_nonnegative((dv - c0) / a5_lim, -1.0 / (j * a5_lim), lo, hi, a5_lim)
+            && solve_family(pb, jerks, one, n, acc_lo, acc_hi, shape, out)
+        {
             return true;
         }
     }
