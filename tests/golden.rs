@@ -152,7 +152,8 @@ fn ur5_lines() {
     check("ur5_lines");
 }
 
-/// Every motion example in `programs/` runs as it is on the default robot.
+/// Every motion example in `programs/` runs as it is on the default robot. `palletizing` waits for a
+/// conveyor signal that only its folder's `io.toml` stimulus sets, so it also proves that file is used.
 #[test]
 fn motion_programs_run_as_they_are() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("programs");
@@ -161,8 +162,10 @@ fn motion_programs_run_as_they_are() {
         .expect("programs/")
         .filter_map(|e| e.ok().map(|e| e.path()))
         .filter(|p| {
-            p.file_name()
-                .is_some_and(|n| n.to_string_lossy().starts_with("motion_"))
+            p.file_name().is_some_and(|n| {
+                let n = n.to_string_lossy();
+                n.starts_with("motion_") || n == "pick_and_place" || n == "palletizing"
+            })
         })
         .collect();
     dirs.sort();
@@ -186,5 +189,8 @@ fn motion_programs_run_as_they_are() {
         );
         ran += 1;
     }
-    assert_eq!(ran, 6, "expected the six motion examples");
+    assert_eq!(
+        ran, 8,
+        "expected the six motion examples, pick_and_place and palletizing"
+    );
 }

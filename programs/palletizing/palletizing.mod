@@ -11,13 +11,11 @@ MODULE Palletizing
 
     ALIAS num layercount;
 
-    PERS tooldata tVacuum := [TRUE, [[0, 0, 200], [1, 0, 0, 0]], [2.5, [0, 0, 80], [1, 0, 0, 0], 0, 0, 0]];
-    TASK PERS wobjdata wPallet := [FALSE, TRUE, "", [[600, 300, 100], [1, 0, 0, 0]], [[0, 0, 0], [1, 0, 0, 0]]];
-    CONST robtarget pInfeed := [[0, -500, 150], [0, 0, 1, 0], [-1, 0, 0, 0], [9E+09, 9E+09, 9E+09, 9E+09, 9E+09, 9E+09]];
+    PERS tooldata tVacuum := [TRUE, [[0, 0, 100], [1, 0, 0, 0]], [2.5, [0, 0, 80], [1, 0, 0, 0], 0, 0, 0]];
+    TASK PERS wobjdata wPallet := [FALSE, TRUE, "", [[250, -80, 50], [1, 0, 0, 0]], [[0, 0, 0], [1, 0, 0, 0]]];
+    CONST robtarget pInfeed := [[0, -350, 100], [0, 0, 1, 0], [-1, 0, 0, 0], [9E+09, 9E+09, 9E+09, 9E+09, 9E+09, 9E+09]];
     CONST robtarget pCorner := [[0, 0, 0], [0, 0, 1, 0], [0, 0, 0, 0], [9E+09, 9E+09, 9E+09, 9E+09, 9E+09, 9E+09]];
-    CONST palletpattern pattern := [3, 4, 2, 220, 180, 150];
-    VAR signaldi diBoxReady;
-    VAR signaldo doVacuum;
+    CONST palletpattern pattern := [3, 4, 2, 60, 50, 40];
     VAR layercount nLayer := 0;
     LOCAL VAR num nPlaced := 0;
 

@@ -7,14 +7,12 @@ MODULE PickAndPlace
     ! A pick-and-place cycle: approach and retract above the pick and place positions, gripper I/O,
     ! a part-type dependent place position and an error handler for a missing part.
     PERS tooldata tGripper := [TRUE, [[0, 0, 120], [1, 0, 0, 0]], [1.2, [0, 0, 60], [1, 0, 0, 0], 0, 0, 0]];
-    TASK PERS wobjdata wTable := [FALSE, TRUE, "", [[400, -200, 0], [1, 0, 0, 0]], [[0, 0, 0], [1, 0, 0, 0]]];
-    CONST robtarget pPick := [[100, 50, 20], [0, 0, 1, 0], [0, 0, 0, 0], [9E+09, 9E+09, 9E+09, 9E+09, 9E+09, 9E+09]];
-    CONST robtarget pPlaceA := [[300, 50, 20], [0, 0, 1, 0], [0, 0, 0, 0], [9E+09, 9E+09, 9E+09, 9E+09, 9E+09, 9E+09]];
-    CONST robtarget pPlaceB := [[300, 250, 20], [0, 0, 1, 0], [0, -1, 0, 0], [9E+09, 9E+09, 9E+09, 9E+09, 9E+09, 9E+09]];
+    TASK PERS wobjdata wTable := [FALSE, TRUE, "", [[300, -150, 0], [1, 0, 0, 0]], [[0, 0, 0], [1, 0, 0, 0]]];
+    CONST robtarget pPick := [[0, 0, 20], [0, 0, 1, 0], [0, 0, 0, 0], [9E+09, 9E+09, 9E+09, 9E+09, 9E+09, 9E+09]];
+    CONST robtarget pPlaceA := [[100, 150, 20], [0, 0, 1, 0], [0, 0, 0, 0], [9E+09, 9E+09, 9E+09, 9E+09, 9E+09, 9E+09]];
+    CONST robtarget pPlaceB := [[0, 250, 20], [0, 0, 1, 0], [0, -1, 0, 0], [9E+09, 9E+09, 9E+09, 9E+09, 9E+09, 9E+09]];
     CONST jointtarget jHome := [[0, 0, 0, 0, 90, 0], [9E+09, 9E+09, 9E+09, 9E+09, 9E+09, 9E+09]];
     CONST num approach_mm := 100;
-    VAR signaldo doGripClose;
-    VAR signaldi diPartPresent;
     VAR num nCycles := 0;
     VAR num nPartType := 1;
     CONST errnum ERR_NO_PART := 1;

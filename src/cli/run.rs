@@ -80,7 +80,18 @@ fn usage(msg: impl std::fmt::Display) -> ExitCode {
     ExitCode::from(super::EXIT_USAGE)
 }
 
-pub fn run(args: RunArgs) -> ExitCode {
+/// The I/O file of a program folder: `io.toml` beside the modules, used when `--io` is not given.
+fn program_io_file(args: &RunArgs) -> Option<PathBuf> {
+    match args.paths.as_slice() {
+        [dir] if dir.is_dir() => Some(dir.join("io.toml")).filter(|p| p.is_file()),
+        _ => None,
+    }
+}
+
+pub fn run(mut args: RunArgs) -> ExitCode {
+    if args.io.is_none() {
+        args.io = program_io_file(&args);
+    }
     let signals = match &args.io {
         None => SignalTable::from_config(&IoConfig::default_with_signals()),
         Some(path) => match std::fs::read_to_string(path) {
