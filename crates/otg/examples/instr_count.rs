@@ -5,66 +5,14 @@
 
 #[path = "../tests/common/mod.rs"]
 mod common;
+#[path = "../benches/corpus/mod.rs"]
+mod corpus;
 
 use std::hint::black_box;
 
-use common::{Kind, Rng, random_input};
-use otg::{DurationDiscretization, Input, Otg, Synchronization, Trajectory};
-use rsruckig::prelude::{InputParameter, Ruckig, ThrowErrorHandler, Trajectory as RsTrajectory};
-
-const CORPUS: usize = 200;
-
-fn corpus<const N: usize>(seed: u64) -> Vec<(Input, InputParameter<N>)> {
-    let mut rng = Rng::new(seed);
-    let mut out = Vec::with_capacity(CORPUS);
-    let mut rs = Ruckig::<N, ThrowErrorHandler>::new(None, 0.001);
-    let mut ours = Otg::new(N, 0.001);
-    let mut traj = Trajectory::new();
-    let mut rs_traj = RsTrajectory::<N>::new(None);
-    while out.len() < CORPUS {
-        let mut input = random_input(&mut rng, Kind::Arbitrary);
-        if input.dofs() < N {
-            continue;
-        }
-        for v in [
-            &mut input.current_position,
-            &mut input.current_velocity,
-            &mut input.current_acceleration,
-            &mut input.target_position,
-            &mut input.target_velocity,
-            &mut input.target_acceleration,
-            &mut input.max_velocity,
-            &mut input.max_acceleration,
-            &mut input.max_jerk,
-        ] {
-            v.truncate(N);
-        }
-        input.min_velocity = None;
-        input.min_acceleration = None;
-        input.minimum_duration = None;
-        input.duration_discretization = DurationDiscretization::Continuous;
-        input.synchronization = Synchronization::Time;
-        let mut rs_input = InputParameter::<N>::new(None);
-        for d in 0..N {
-            rs_input.current_position[d] = input.current_position[d];
-            rs_input.current_velocity[d] = input.current_velocity[d];
-            rs_input.current_acceleration[d] = input.current_acceleration[d];
-            rs_input.target_position[d] = input.target_position[d];
-            rs_input.target_velocity[d] = input.target_velocity[d];
-            rs_input.target_acceleration[d] = input.target_acceleration[d];
-            rs_input.max_velocity[d] = input.max_velocity[d];
-            rs_input.max_acceleration[d] = input.max_acceleration[d];
-            rs_input.max_jerk[d] = input.max_jerk[d];
-        }
-        if ours.calculate(&input, &mut traj).is_err()
-            || rs.calculate(&rs_input, &mut rs_traj).is_err()
-        {
-            continue;
-        }
-        out.push((input, rs_input));
-    }
-    out
-}
+use corpus::{CORPUS, corpus};
+use otg::{Otg, Trajectory};
+use rsruckig::prelude::{Ruckig, ThrowErrorHandler, Trajectory as RsTrajectory};
 
 fn run<const N: usize>(library: &str, n: usize) {
     let cases = corpus::<N>(1000 + N as u64);
