@@ -14,29 +14,19 @@ use std::hint::black_box;
 
 use criterion::measurement::{Measurement, ValueFormatter};
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
-use rand::{Rng, SeedableRng};
+use rand::SeedableRng;
 use rand_pcg::Pcg64Mcg;
 use rapidvc::kinematics::Pose;
 use rapidvc::robot::{self, IkSolver, RobotModel};
 use rs_opw_kinematics::kinematic_traits::Kinematics;
 
+#[path = "support/kinematics.rs"]
+mod support;
+
+use support::{cpu_ns, random_q, to_k};
+
 /// Thread CPU time in nanoseconds.
 struct CpuTime;
-
-// Reading the thread CPU clock needs the libc call; it only writes the timespec we pass.
-#[allow(unsafe_code)]
-fn cpu_ns() -> u64 {
-    let mut ts = libc::timespec {
-        tv_sec: 0,
-        tv_nsec: 0,
-    };
-    // SAFETY: `ts` is a valid, writable timespec and CLOCK_THREAD_CPUTIME_ID exists on Linux.
-    let rc = unsafe { libc::clock_gettime(libc::CLOCK_THREAD_CPUTIME_ID, &mut ts) };
-    if rc != 0 {
-        return 0;
-    }
-    ts.tv_sec as u64 * 1_000_000_000 + ts.tv_nsec as u64
-}
 
 struct NsFormatter;
 
@@ -101,14 +91,6 @@ impl Measurement for CpuTime {
     }
 }
 
-fn random_q(model: &RobotModel, rng: &mut Pcg64Mcg) -> Vec<f64> {
-    model
-        .axes
-        .iter()
-        .map(|a| rng.random_range(a.min.max(-7.0)..=a.max.min(7.0)))
-        .collect()
-}
-
 fn poses(model: &RobotModel, count: usize, seed: u64) -> (Vec<Vec<f64>>, Vec<Pose>) {
     let mut rng = Pcg64Mcg::seed_from_u64(seed);
     let qs: Vec<Vec<f64>> = (0..count).map(|_| random_q(model, &mut rng)).collect();
@@ -123,15 +105,6 @@ fn to_opw(p: &Pose) -> rs_opw_kinematics::pose::Pose {
     rs_opw_kinematics::pose::Pose::from_parts(
         DVec3::new(t.x, t.y, t.z),
         DQuat::from_xyzw(q.i, q.j, q.k, q.w),
-    )
-}
-
-fn to_k(p: &Pose) -> k::Isometry3<f64> {
-    let t = p.translation;
-    let q = p.rotation.quaternion();
-    k::Isometry3::from_parts(
-        k::Translation3::new(t.x, t.y, t.z),
-        k::UnitQuaternion::from_quaternion(k::nalgebra::Quaternion::new(q.w, q.i, q.j, q.k)),
     )
 }
 

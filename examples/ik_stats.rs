@@ -12,26 +12,15 @@
 
 use std::time::Instant;
 
-use rand::{Rng, SeedableRng};
+use rand::SeedableRng;
 use rand_pcg::Pcg64Mcg;
 use rapidvc::kinematics::Pose;
 use rapidvc::robot::{self, IkRequest, RobotModel};
 
-/// CPU time of this thread in ns, so a loaded machine does not inflate the figures.
-// Reading the thread CPU clock needs the libc call; it only writes the timespec we pass.
-#[allow(unsafe_code)]
-fn cpu_ns() -> u64 {
-    let mut ts = libc::timespec {
-        tv_sec: 0,
-        tv_nsec: 0,
-    };
-    // SAFETY: `ts` is a valid, writable timespec and CLOCK_THREAD_CPUTIME_ID exists on Linux.
-    let rc = unsafe { libc::clock_gettime(libc::CLOCK_THREAD_CPUTIME_ID, &mut ts) };
-    if rc != 0 {
-        return 0;
-    }
-    ts.tv_sec as u64 * 1_000_000_000 + ts.tv_nsec as u64
-}
+#[path = "../benches/support/kinematics.rs"]
+mod support;
+
+use support::{cpu_ns, random_q, to_k};
 
 /// Wall and CPU time per item in µs for a closure run once over `count` items.
 struct Timer {
@@ -51,14 +40,6 @@ impl Timer {
         let cpu = (cpu_ns() - self.cpu) as f64 * 1e-3 / count as f64;
         (wall, cpu)
     }
-}
-
-fn random_q(model: &RobotModel, rng: &mut Pcg64Mcg) -> Vec<f64> {
-    model
-        .axes
-        .iter()
-        .map(|a| rng.random_range(a.min.max(-7.0)..=a.max.min(7.0)))
-        .collect()
 }
 
 fn analytic_recovery(count: usize) {
@@ -112,15 +93,6 @@ fn k_chain(urdf: &str, end_joint: &str) -> k::SerialChain<f64> {
     let chain = k::Chain::<f64>::from_urdf_file(urdf).expect("k loads the URDF");
     let end = chain.find(end_joint).expect("end joint exists");
     k::SerialChain::from_end(end)
-}
-
-fn to_k(p: &Pose) -> k::Isometry3<f64> {
-    let t = p.translation;
-    let q = p.rotation.quaternion();
-    k::Isometry3::from_parts(
-        k::Translation3::new(t.x, t.y, t.z),
-        k::UnitQuaternion::from_quaternion(k::nalgebra::Quaternion::new(q.w, q.i, q.j, q.k)),
-    )
 }
 
 fn numerical(name: &str, model: &RobotModel, urdf: &str, end_joint: &str, count: usize) {
