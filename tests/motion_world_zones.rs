@@ -7,107 +7,15 @@
 //! Each case is `tests/fixtures/motion_world_zones/<case>.mod` with the expected TP output in
 //! `<case>.out`; `<case>.err` holds lines the error report on stderr must contain (the run must
 //! then fail) and `<case>.events` events the events file must contain (see
-//! `common::event_matches`). The trace of every case is checked against the zone's geometry
+//! `common::event_matches`); each case runs twice for bit-identical output. The trace of every case is checked against the zone's geometry
 //! independently of the supervision code: each output change lies on the first sample across the
 //! boundary, and a stopped robot stands on its last sample outside.
 
-use std::path::{Path, PathBuf};
-use std::process::Command;
-
 mod common;
-use common::event_matches;
-
-struct Run {
-    events: Vec<serde_json::Value>,
-    /// Trace rows: `t_s`, the joints in degrees, then x, y, z in mm.
-    rows: Vec<Vec<f64>>,
-    dof: usize,
-}
-
-impl Run {
-    fn tcp(&self, row: &[f64]) -> [f64; 3] {
-        [row[1 + self.dof], row[2 + self.dof], row[3 + self.dof]]
-    }
-
-    /// The times (s) and values of the signal's changes in the events file.
-    fn signal_changes(&self, name: &str) -> Vec<(f64, f64)> {
-        self.events
-            .iter()
-            .filter(|e| e.get("event").and_then(|v| v.as_str()) == Some("signal_change"))
-            .filter(|e| e.get("signal").and_then(|v| v.as_str()) == Some(name))
-            .filter_map(|e| Some((e.get("t_s")?.as_f64()?, e.get("value")?.as_f64()?)))
-            .collect()
-    }
-
-    /// The index of the trace row at `t_s`.
-    fn row_at(&self, t_s: f64) -> usize {
-        self.rows
-            .iter()
-            .position(|r| (r[0] - t_s).abs() < 1e-9)
-            .unwrap_or_else(|| panic!("no trace row at {t_s} s"))
-    }
-}
-
-fn temp(name: &str, ext: &str) -> PathBuf {
-    std::env::temp_dir().join(format!(
-        "rapidvc-world-zones-{name}-{}.{ext}",
-        std::process::id()
-    ))
-}
+use common::motion_run::Run;
 
 fn check(name: &str) -> Run {
-    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/motion_world_zones");
-    let (events_path, trace_path) = (temp(name, "jsonl"), temp(name, "csv"));
-    // Run in the fixture folder, so the locations in messages carry the file name only.
-    let out = Command::new(env!("CARGO_BIN_EXE_rapidvc"))
-        .current_dir(&dir)
-        .arg("run")
-        // A folder is a controller backup (SYS.cfg, event routines).
-        .arg(if dir.join(name).is_dir() {
-            name.to_string()
-        } else {
-            format!("{name}.mod")
-        })
-        .arg("--events")
-        .arg(&events_path)
-        .arg("--trace")
-        .arg(&trace_path)
-        .output()
-        .expect("rapidvc runs");
-    let stderr = String::from_utf8_lossy(&out.stderr).into_owned();
-    match std::fs::read_to_string(dir.join(format!("{name}.err"))) {
-        Ok(wanted) => {
-            assert!(!out.status.success(), "{name}: the run should fail");
-            for line in wanted.lines().filter(|l| !l.trim().is_empty()) {
-                assert!(stderr.contains(line), "{name}: `{line}` not in\n{stderr}");
-            }
-        }
-        Err(_) => assert!(out.status.success(), "{name}: {stderr}"),
-    }
-    common::assert_tp_output(&dir, name, &out.stdout);
-    let log = std::fs::read_to_string(&events_path).expect("events written");
-    let trace = std::fs::read_to_string(&trace_path).expect("trace written");
-    let _ = std::fs::remove_file(&events_path);
-    let _ = std::fs::remove_file(&trace_path);
-    let events: Vec<serde_json::Value> = log
-        .lines()
-        .map(|l| serde_json::from_str(l).expect("events are JSON lines"))
-        .collect();
-    if let Ok(wanted) = std::fs::read_to_string(dir.join(format!("{name}.events"))) {
-        for line in wanted.lines().filter(|l| !l.trim().is_empty()) {
-            assert!(
-                events.iter().any(|e| event_matches(e, line)),
-                "{name}: no event `{line}` in\n{log}"
-            );
-        }
-    }
-    let mut lines = trace.lines();
-    let header = lines.next().expect("trace header");
-    let dof = header.split(',').filter(|c| c.starts_with('j')).count();
-    let rows = lines
-        .map(|l| l.split(',').map(|x| x.parse().expect("number")).collect())
-        .collect();
-    Run { events, rows, dof }
+    common::motion_run::check("motion_world_zones", name)
 }
 
 fn in_box(p: [f64; 3], lo: [f64; 3], hi: [f64; 3]) -> bool {
@@ -131,7 +39,7 @@ fn doset_box() {
         "do1 goes 1 then 0: {changes:?}"
     );
     for (t, value) in changes {
-        let k = run.row_at(t);
+        let k = run.row_index(t);
         let (now, before) = (run.tcp(&run.rows[k]), run.tcp(&run.rows[k - 1]));
         assert_eq!(in_box(now, lo, hi), value == 1.0, "at {t} s: {now:?}");
         assert_eq!(

@@ -87,6 +87,45 @@ pub enum WaitStatus {
     Stopped,
 }
 
+/// What a trigger point does when the TCP reaches it (`triggdata` of `TriggIO`, `TriggEquip`,
+/// `TriggInt`, `TriggCheckIO`; `MoveLDO`, `MoveLSync` …).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum TriggerAction {
+    /// Sets the output `signal` to `value`.
+    Set { signal: u32, value: f64 },
+    /// Raises interrupt number `n`.
+    Interrupt(i32),
+    /// Compares `signal` with `value` by `relation` (`opnum`: 1 LT, 2 LTEQ, 3 EQ, 4 NOTEQ, 5 GTEQ,
+    /// 6 GT); when the comparison fails it raises `interrupt` and, with `stop`, stops the robot
+    /// on its path first.
+    Check {
+        signal: u32,
+        relation: u8,
+        value: f64,
+        stop: bool,
+        interrupt: i32,
+    },
+    /// Runs the procedure with this routine id at TRAP level.
+    Routine(u32),
+}
+
+impl TriggerAction {
+    /// Whether the action happens in the program task (an interrupt or a procedure) rather than
+    /// on a signal.
+    pub fn is_event(&self) -> bool {
+        !matches!(self, TriggerAction::Set { .. })
+    }
+}
+
+/// What a trigger point does in the program task when the TCP passes it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum TriggerEvent {
+    /// Interrupt number `n` (`TriggInt`, a failed `TriggCheckIO` check).
+    Interrupt(i32),
+    /// The procedure with the interpreter's routine id runs at TRAP level (`MoveLSync` …).
+    Routine(u32),
+}
+
 /// Why a motion instruction could not be carried out.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 #[non_exhaustive]
@@ -195,6 +234,21 @@ pub trait MotionPort: Send {
     /// Returns whether anything was handed over.
     fn zone_signals(&mut self, _signals: &mut SignalTable) -> bool {
         false
+    }
+
+    /// The events of trigger points the TCP passed by `now_ns`, in time order, into `out` (each
+    /// once); `signals` are the values `TriggCheckIO` checks.
+    fn trigger_events(
+        &mut self,
+        _now_ns: u64,
+        _signals: &SignalTable,
+        _out: &mut Vec<(u64, TriggerEvent)>,
+    ) {
+    }
+
+    /// The time of the next trigger-point event as planned now, for waits to stop at.
+    fn next_trigger_event_ns(&self) -> Option<u64> {
+        None
     }
 }
 

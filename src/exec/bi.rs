@@ -979,6 +979,9 @@ fn motion(m: &mut Machine<'_, '_>, name: &'static str, a: &[BArg]) -> R<Option<V
         signal(m, a, i, &[SignalKind::Do])?;
     }
     let mut args = motion_args(m, sig, a)?;
+    if matches!(name, "MoveLSync" | "MoveJSync" | "MoveCSync") {
+        super::trigg::move_sync(m, name, &mut args)?;
+    }
     let other_task = match args
         .iter()
         .position(|a| matches!(a.name.as_deref(), Some("TaskRef" | "TaskName")))

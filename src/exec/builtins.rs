@@ -327,12 +327,36 @@ const TABLE: &[(B, &str)] = &[
     (B::Motion("RestoPath"), "PROC RestoPath()"),
     (B::Motion("GripLoad"), "PROC GripLoad(loaddata Load)"),
     (
+        B::Motion("PathAccLim"),
+        "PROC PathAccLim(bool AccLim, \\num AccMax, bool DecelLim, \\num DecelMax)",
+    ),
+    (
         B::Tg(super::trigg::Tg::Io),
         "PROC TriggIO(VAR triggdata TriggData, num Distance, \\switch Start | \\switch Time, \\signaldo DOp | \\signalgo GOp | \\signalao AOp | \\num ProcID, num SetValue, \\num DODelay)",
     ),
     (
         B::Tg(super::trigg::Tg::Equip),
         "PROC TriggEquip(VAR triggdata TriggData, num Distance, \\switch Start, num EquipLag, \\signaldo DOp | \\signalgo GOp | \\signalao AOp | \\num ProcID, num SetValue, \\VAR intnum Inhib)",
+    ),
+    (
+        B::Tg(super::trigg::Tg::Int),
+        "PROC TriggInt(VAR triggdata TriggData, num Distance, \\switch Start | \\switch Time, intnum Interrupt)",
+    ),
+    (
+        B::Tg(super::trigg::Tg::CheckIo),
+        "PROC TriggCheckIO(VAR triggdata TriggData, num Distance, \\switch Start | \\switch Time, anytype Signal, num Relation, num CheckValue, \\switch StopMove, intnum Interrupt)",
+    ),
+    (
+        B::Motion("MoveLSync"),
+        "PROC MoveLSync(robtarget ToPoint, \\num ID, speeddata Speed, \\num T, zonedata Zone, tooldata Tool, \\wobjdata WObj, string ProcName, \\loaddata TLoad)",
+    ),
+    (
+        B::Motion("MoveJSync"),
+        "PROC MoveJSync(robtarget ToPoint, \\num ID, speeddata Speed, \\num T, zonedata Zone, tooldata Tool, \\wobjdata WObj, string ProcName, \\loaddata TLoad)",
+    ),
+    (
+        B::Motion("MoveCSync"),
+        "PROC MoveCSync(robtarget CirPoint, robtarget ToPoint, \\num ID, speeddata Speed, \\num T, zonedata Zone, tooldata Tool, \\wobjdata WObj, string ProcName, \\loaddata TLoad)",
     ),
     (
         B::Motion("TriggL"),
@@ -389,6 +413,15 @@ const TABLE: &[(B, &str)] = &[
     (
         B::Motion("CPos"),
         "pos CPos(\\tooldata Tool, \\wobjdata WObj)",
+    ),
+    (B::Motion("MaxRobSpeed"), "num MaxRobSpeed()"),
+    (
+        B::Motion("CSpeedOverride"),
+        "num CSpeedOverride(\\switch CTask)",
+    ),
+    (
+        B::Motion("IsStopMoveAct"),
+        "bool IsStopMoveAct(\\switch FromMoveTask | \\switch FromNonMoveTask)",
     ),
     (
         B::Motion("CalcJointT"),

@@ -1952,6 +1952,9 @@ impl<'p, 'c> Machine<'p, 'c> {
         self.ints.detect(now, signals.applied(), |s| {
             signals.get(s).map_or(0.0, |x| x.value)
         });
+        if self.ints.motion_events() {
+            super::trigg::motion_events(self);
+        }
         if self.ints.ready() {
             self.next_poll = self.executed;
         }
@@ -2000,6 +2003,11 @@ impl<'p, 'c> Machine<'p, 'c> {
             if let Some(d) = self.ints.next_due_ns() {
                 step = step.min(d.max(now));
             }
+            if self.ints.motion_events()
+                && let Some(d) = self.ctl.motion.next_trigger_event_ns()
+            {
+                step = step.min(d.max(now));
+            }
             if self.ints.watches_signals()
                 && let Some(c) = self.ctl.signals.next_change_ns()
             {
@@ -2024,10 +2032,15 @@ impl<'p, 'c> Machine<'p, 'c> {
         } else {
             None
         };
-        match (self.ints.next_due_ns(), signal) {
-            (Some(a), Some(b)) => Some(a.min(b)),
-            (a, b) => a.or(b),
-        }
+        let motion = if self.ints.motion_events() {
+            self.ctl.motion.next_trigger_event_ns()
+        } else {
+            None
+        };
+        [self.ints.next_due_ns(), signal, motion]
+            .into_iter()
+            .flatten()
+            .min()
     }
 }
 

@@ -147,6 +147,11 @@ pub struct Interrupts {
     error_queue: VecDeque<(i32, usize)>,
     /// The message of the `IError` event whose TRAP runs now.
     current_error: Option<usize>,
+    /// Trigger points of the motion may raise interrupts or call procedures (`TriggInt`,
+    /// `TriggCheckIO`, `MoveLSync` …): waits stop at their times and look for them.
+    motion_events: bool,
+    /// Procedures of `MoveLSync`/`MoveJSync`/`MoveCSync` to run at TRAP level, in order.
+    routines: VecDeque<u32>,
 }
 
 impl Interrupts {
@@ -319,7 +324,41 @@ impl Interrupts {
     /// Whether events are looked for at all (one test after each built-in call).
     #[inline]
     pub fn armed(&self) -> bool {
-        self.armed
+        self.armed || self.motion_events
+    }
+
+    /// The motion was handed trigger points that raise interrupts or call procedures.
+    pub fn arm_motion(&mut self) {
+        self.motion_events = true;
+    }
+
+    /// Whether trigger points of the motion may raise events.
+    #[inline]
+    pub fn motion_events(&self) -> bool {
+        self.motion_events
+    }
+
+    /// The interrupt number `x` names, if it is connected (`TriggInt`, `TriggCheckIO`).
+    pub fn connected(&self, x: f64) -> Result<i32, IntError> {
+        self.known(x).ok_or(IntError::Unknown(x))
+    }
+
+    /// A trigger point raised interrupt `n`: queued unless it was deleted or sleeps.
+    pub fn raise(&mut self, n: i32) {
+        let live = n >= 1
+            && self
+                .table
+                .get(n as usize - 1)
+                .and_then(|e| e.as_ref())
+                .is_some_and(|e| !e.asleep);
+        if live {
+            self.queue.push_back(n);
+        }
+    }
+
+    /// A procedure to run at TRAP level (`MoveLSync` …).
+    pub fn queue_routine(&mut self, routine: u32) {
+        self.routines.push_back(routine);
     }
 
     /// The earliest timer expiry, for waits to stop at.
@@ -452,6 +491,10 @@ impl Interrupts {
         if self.disabled || self.in_trap {
             return None;
         }
+        if let Some(r) = self.routines.pop_front() {
+            self.current_error = None;
+            return Some(r);
+        }
         while let Some(n) = self.queue.pop_front() {
             let error = self.error_queue.iter().position(|(q, _)| *q == n);
             self.current_error = error
@@ -466,7 +509,8 @@ impl Interrupts {
 
     /// Whether an event waits for its TRAP and may run now.
     pub fn ready(&self) -> bool {
-        !self.disabled && !self.in_trap && !self.queue.is_empty()
+        let waiting = !self.queue.is_empty() || !self.routines.is_empty();
+        !self.disabled && !self.in_trap && waiting
     }
 }
 

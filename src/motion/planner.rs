@@ -1437,9 +1437,25 @@ impl Planner {
         // Plan, sample, check against the limits on the grid. A check that fails lowers the speed
         // limit around the samples that failed (local law, first attempts) or slows the whole
         // move down.
+        // `PathAccLim`: the TCP's tangential acceleration and deceleration, in path-parameter
+        // units. Decision: with these limits on, the move keeps one speed limit over its whole
+        // path (the local law's stretches are not planned with asymmetric limits).
+        let (acc_cap, decel_cap) = if length > MIN_LENGTH_M {
+            (
+                self.modes
+                    .path_acc_m_s2
+                    .map_or(f64::INFINITY, |a| a / length),
+                self.modes
+                    .path_decel_m_s2
+                    .map_or(f64::INFINITY, |a| a / length),
+            )
+        } else {
+            (f64::INFINITY, f64::INFINITY)
+        };
+        let path_limited = acc_cap.is_finite() || decel_cap.is_finite();
         let mut scale = 1.0f64;
         for attempt in 0..8 {
-            let mut local_law = !levels.is_empty() && attempt < 5;
+            let mut local_law = !levels.is_empty() && attempt < 5 && !path_limited;
             let profile = if local_law {
                 let mut parts = speed_law::stretches(&levels, v_programmed, 0.95);
                 for part in &mut parts {
@@ -1462,7 +1478,7 @@ impl Planner {
                 }
             } else {
                 let (v, a, j) = (v_u / scale, a_u / (scale * scale), j_u / scale.powi(3));
-                PathProfile::single(v, a, j, cmd.time_s)?
+                PathProfile::single_asymmetric(v, a.min(acc_cap), a.min(decel_cap), j, cmd.time_s)?
             };
             let duration = profile.duration_s();
             if duration > MAX_MOVE_S {

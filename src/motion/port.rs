@@ -21,14 +21,14 @@
 //! Not supported (each gives a clear error): stationary tools
 //! (`robhold = FALSE`), robot-held work objects, `\Corr`, external axes.
 
-use std::sync::{Arc, Mutex};
+use std::sync::{Arc, Mutex, MutexGuard};
 
 use crate::controller::clock::ns_to_s;
 use crate::controller::signals::SignalTable;
 use crate::controller::world_zones::{Volume, WorldZoneError, WorldZoneRequest, Zone};
 use crate::controller::{
-    MotionArg, MotionFailure, MotionPort, MotionRequest, MotionWait, SearchStop, VirtualClock,
-    WaitStatus,
+    MotionArg, MotionFailure, MotionPort, MotionRequest, MotionWait, SearchStop, TriggerAction,
+    TriggerEvent, VirtualClock, WaitStatus,
 };
 use crate::exec::value::Value;
 use crate::kinematics::{JointKind, JointVector, Pose, WorkObject};
@@ -95,20 +95,20 @@ impl RapidMotion {
 
     /// After the planned path changed: plans the outputs of `WZDOSet` zones on the samples to come
     /// and stops the robot before a `WZLimSup` zone ahead, returning the error to report.
-    fn supervise(&mut self, recorder: &mut Recorder) -> Option<MotionFailure> {
+    fn supervise(&mut self) -> Option<MotionFailure> {
         if self.zones.is_idle() {
             return None;
         }
         let v = self.zones.replan(&self.planner)?;
-        let stop_ns = self.planner.stop_before(
-            v.tick.saturating_sub(1),
-            stop_event(v.zone),
-            self.last_move,
-            &mut ZoneSink {
-                inner: &mut *recorder,
-                sup: &mut self.zones,
-            },
-        );
+        let last_move = self.last_move;
+        let stop_ns = self.with_sink(|planner, sink| {
+            planner.stop_before(
+                v.tick.saturating_sub(1),
+                stop_event(v.zone),
+                last_move,
+                sink,
+            )
+        });
         // Nothing lies ahead any more but the stop: the outputs on the way there.
         let _ = self.zones.replan(&self.planner);
         let at = if v.joint_zone {
@@ -131,12 +131,14 @@ impl RapidMotion {
             ns_to_s(stop_ns),
             v.description
         );
-        recorder.note(
-            ns_to_s(stop_ns),
-            "error",
-            Some(self.last_move),
-            Some(message.clone()),
-        );
+        self.with_recorder(|r| {
+            r.note(
+                ns_to_s(stop_ns),
+                "error",
+                Some(last_move),
+                Some(message.clone()),
+            )
+        });
         Some(MotionFailure::WorldZoneStop { message })
     }
 
@@ -145,17 +147,10 @@ impl RapidMotion {
         &mut self,
         request: &WorldZoneRequest,
         now_ns: u64,
-        recorder: &mut Recorder,
     ) -> Result<u32, WorldZoneError> {
         // The samples up to the present are supervised as the zones were; the change applies from
         // the robot's position now on.
-        self.planner.advance(
-            now_ns,
-            &mut ZoneSink {
-                inner: recorder,
-                sup: &mut self.zones,
-            },
-        );
+        self.with_sink(|planner, sink| planner.advance(now_ns, sink));
         let (q, tcp) = self.planner.current();
         match request {
             WorldZoneRequest::Define {
@@ -225,11 +220,23 @@ impl RapidMotion {
     }
 
     fn with_recorder<T>(&self, f: impl FnOnce(&mut Recorder) -> T) -> T {
-        let mut guard = match self.recorder.lock() {
-            Ok(g) => g,
-            Err(poisoned) => poisoned.into_inner(),
-        };
-        f(&mut guard)
+        f(&mut lock(&self.recorder))
+    }
+
+    /// Lends the planner and the sink of the samples it emits (the recorder, locked, behind the
+    /// world-zone supervision) to `f`.
+    fn with_sink<T>(
+        &mut self,
+        f: impl FnOnce(&mut Planner, &mut ZoneSink<'_, Recorder>) -> T,
+    ) -> T {
+        let mut guard = lock(&self.recorder);
+        f(
+            &mut self.planner,
+            &mut ZoneSink {
+                inner: &mut *guard,
+                sup: &mut self.zones,
+            },
+        )
     }
 
     fn move_instruction(
@@ -256,15 +263,15 @@ impl RapidMotion {
                 MoveKind::AbsJoint(self.joint_target(arg(&required, 0, name)?)?),
                 1,
             ),
-            "MoveJ" | "TriggJ" | "MoveJDO" | "SearchJ" => (
+            "MoveJ" | "TriggJ" | "MoveJDO" | "MoveJSync" | "SearchJ" => (
                 MoveKind::Joint(self.displaced(arg(&required, first, name)?)?),
                 first + 1,
             ),
-            "MoveL" | "TriggL" | "MoveLDO" | "SearchL" => (
+            "MoveL" | "TriggL" | "MoveLDO" | "MoveLSync" | "SearchL" => (
                 MoveKind::Linear(self.displaced(arg(&required, first, name)?)?),
                 first + 1,
             ),
-            "MoveC" | "TriggC" | "MoveCDO" | "SearchC" => {
+            "MoveC" | "TriggC" | "MoveCDO" | "MoveCSync" | "SearchC" => {
                 let via = self.displaced(arg(&required, first, name)?)?;
                 let to = self.displaced(arg(&required, first + 1, name)?)?;
                 (MoveKind::Circular { via: via.pose, to }, first + 2)
@@ -300,7 +307,7 @@ impl RapidMotion {
                     2 => TriggerAt::BeforeEnd(data.distance),
                     _ => TriggerAt::FromEnd(data.distance * 1e-3),
                 };
-                triggers.push((at, data.signal, data.value, data.offset_s));
+                triggers.push((at, data.action, data.offset_s));
             }
         } else if name.ends_with("DO") {
             // MoveLDO/MoveJDO/MoveCDO: the output at the end point, for a fly-by point in the
@@ -318,18 +325,33 @@ impl RapidMotion {
                     message: format!("{name}: a digital output is set to 0 or 1, not {value}"),
                 });
             }
-            triggers.push((TriggerAt::FromEnd(0.0), signal, value, 0.0));
+            triggers.push((
+                TriggerAt::FromEnd(0.0),
+                TriggerAction::Set { signal, value },
+                0.0,
+            ));
+        } else if name.ends_with("Sync") {
+            // MoveLSync/MoveJSync/MoveCSync: the procedure (its routine id, put in place of the
+            // name by the interpreter) at the end point, as MoveLDO's output.
+            let routine = args
+                .named("ProcName")
+                .and_then(Value::as_f64)
+                .ok_or_else(|| bad(&format!("{name} ProcName")))?;
+            triggers.push((
+                TriggerAt::FromEnd(0.0),
+                TriggerAction::Routine(routine as u32),
+                0.0,
+            ));
         }
         if !triggers.is_empty() {
             let mut points = Vec::with_capacity(triggers.len());
-            for (at, signal, value, offset_s) in triggers {
+            for (at, action, offset_s) in triggers {
                 self.next_trigger += 1;
                 let n = self.next_trigger;
                 points.push(Trigger { n, at });
                 self.zones.add_trigger(TriggerOutput {
                     n,
-                    signal,
-                    value,
+                    action,
                     offset_ns: (offset_s * 1e9).round() as i64,
                 });
             }
@@ -353,6 +375,21 @@ impl RapidMotion {
         let conc = args.named("Conc").is_some();
         let now = clock.now_ns();
         let id = self.begin(request, now);
+        let modes = self.planner.modes;
+        if matches!(kind, MoveKind::Joint(_) | MoveKind::AbsJoint(_))
+            && (modes.path_acc_m_s2.is_some() || modes.path_decel_m_s2.is_some())
+        {
+            // Decision: the limits are on the TCP's path acceleration, which a joint move has no
+            // law for here; the run says so instead of limiting nothing silently.
+            self.with_recorder(|r| {
+                r.note(
+                    ns_to_s(now),
+                    "note",
+                    Some(id),
+                    Some(format!("{name}: PathAccLim limits linear and circular moves; this joint move is planned without it")),
+                )
+            });
+        }
         let cmd = MoveCommand {
             kind,
             speed,
@@ -364,22 +401,9 @@ impl RapidMotion {
         };
         self.active_tool = tool;
         self.active_wobj = wobj;
-        let recorder = Arc::clone(&self.recorder);
-        let mut guard = match recorder.lock() {
-            Ok(g) => g,
-            Err(poisoned) => poisoned.into_inner(),
-        };
         self.last_move = id;
-        let outcome = self.planner.push(
-            &cmd,
-            conc,
-            now,
-            &mut ZoneSink {
-                inner: &mut *guard,
-                sup: &mut self.zones,
-            },
-        );
-        let stopped = self.supervise(&mut guard);
+        let outcome = self.with_sink(|planner, sink| planner.push(&cmd, conc, now, sink));
+        let stopped = self.supervise();
         match (outcome, stopped) {
             (_, Some(failure)) => Err(failure),
             (Ok(o), None) => {
@@ -404,7 +428,9 @@ impl RapidMotion {
             }
             (Err(e), None) => {
                 let message = format!("{name}: {e}");
-                guard.note(ns_to_s(now), "error", Some(id), Some(message.clone()));
+                self.with_recorder(|r| {
+                    r.note(ns_to_s(now), "error", Some(id), Some(message.clone()))
+                });
                 Err(rapid_error(&e, message))
             }
         }
@@ -432,34 +458,25 @@ impl RapidMotion {
         }
         let now = clock.now_ns();
         let id = self.begin(request, now);
-        let recorder = Arc::clone(&self.recorder);
-        let mut guard = match recorder.lock() {
-            Ok(g) => g,
-            Err(poisoned) => poisoned.into_inner(),
-        };
-        let mut sink = ZoneSink {
-            inner: &mut *guard,
-            sup: &mut self.zones,
-        };
-        match name {
+        let quick = args.named("Quick").is_some();
+        self.with_sink(|planner, sink| match name {
             "StopMove" => {
-                let quick = args.named("Quick").is_some();
-                self.planner.stop_move(now, quick, &mut sink);
+                planner.stop_move(now, quick, sink);
             }
             "StartMove" => {
-                self.planner.start_move(now, &mut sink);
+                planner.start_move(now, sink);
             }
             _ => {
-                let rest = self.planner.clear_path(now, &mut sink);
+                let rest = planner.clear_path(now, sink);
                 clock.advance_to(rest);
                 sink.inner
                     .note(clock.now_s(), "path_cleared", Some(id), None);
             }
-        }
-        if let Some(failure) = self.supervise(&mut guard) {
+        });
+        if let Some(failure) = self.supervise() {
             return Err(failure);
         }
-        guard.note(clock.now_s(), "instruction_end", Some(id), None);
+        self.with_recorder(|r| r.note(clock.now_s(), "instruction_end", Some(id), None));
         Ok(())
     }
 
@@ -474,33 +491,26 @@ impl RapidMotion {
         let name = request.instruction;
         let now = clock.now_ns();
         let id = self.begin(request, now);
-        let recorder = Arc::clone(&self.recorder);
-        let mut guard = match recorder.lock() {
-            Ok(g) => g,
-            Err(poisoned) => poisoned.into_inner(),
-        };
-        let mut sink = ZoneSink {
-            inner: &mut *guard,
-            sup: &mut self.zones,
-        };
-        let r = if name == "StorePath" {
-            self.planner.store_path(now, &mut sink).map(|_| ())
-        } else {
-            self.planner.resto_path(now, &mut sink)
-        };
+        let r = self.with_sink(|planner, sink| {
+            if name == "StorePath" {
+                planner.store_path(now, sink).map(|_| ())
+            } else {
+                planner.resto_path(now, sink)
+            }
+        });
         if let Err(e) = r {
             let message = e.to_string();
-            guard.note(ns_to_s(now), "error", Some(id), Some(message.clone()));
+            self.with_recorder(|r| r.note(ns_to_s(now), "error", Some(id), Some(message.clone())));
             return Err(MotionFailure::Rapid {
                 // Decision: the manuals name no error numbers for these misuses.
                 errno_name: "ERR_ARGVALERR",
                 message,
             });
         }
-        if let Some(failure) = self.supervise(&mut guard) {
+        if let Some(failure) = self.supervise() {
             return Err(failure);
         }
-        guard.note(clock.now_s(), "instruction_end", Some(id), None);
+        self.with_recorder(|r| r.note(clock.now_s(), "instruction_end", Some(id), None));
         Ok(())
     }
 
@@ -515,18 +525,8 @@ impl RapidMotion {
     }
 
     fn sync(&mut self, clock: &mut VirtualClock) {
-        let recorder = Arc::clone(&self.recorder);
-        let mut guard = match recorder.lock() {
-            Ok(g) => g,
-            Err(poisoned) => poisoned.into_inner(),
-        };
-        let rest = self.planner.sync(
-            clock.now_ns(),
-            &mut ZoneSink {
-                inner: &mut *guard,
-                sup: &mut self.zones,
-            },
-        );
+        let now = clock.now_ns();
+        let rest = self.with_sink(|planner, sink| planner.sync(now, sink));
         clock.advance_to(rest);
     }
 
@@ -652,9 +652,8 @@ impl MotionPort for RapidMotion {
         let args = Args(request.args);
         match request.instruction {
             "MoveAbsJ" | "MoveJ" | "MoveL" | "MoveC" | "TriggL" | "TriggJ" | "TriggC"
-            | "MoveLDO" | "MoveJDO" | "MoveCDO" | "SearchL" | "SearchJ" | "SearchC" => {
-                self.move_instruction(request, clock)
-            }
+            | "MoveLDO" | "MoveJDO" | "MoveCDO" | "MoveLSync" | "MoveJSync" | "MoveCSync"
+            | "SearchL" | "SearchJ" | "SearchC" => self.move_instruction(request, clock),
             "ConfJ" => {
                 self.planner.modes.conf_j = args.named("Off").is_none();
                 Ok(())
@@ -703,6 +702,41 @@ impl MotionPort for RapidMotion {
             }
             "WaitRob" => {
                 self.wait_in_pos(clock);
+                Ok(())
+            }
+            "PathAccLim" => {
+                let r = args.required();
+                let on = |i: usize, what: &str| {
+                    arg(&r, i, "PathAccLim")?
+                        .as_bool()
+                        .ok_or_else(|| bad(&format!("PathAccLim {what}")))
+                };
+                let limit =
+                    |on: bool, switch: &str, what: &str| -> Result<Option<f64>, MotionFailure> {
+                        let value = args.named(switch).and_then(Value::as_f64);
+                        let refuse = |message: String| MotionFailure::Rapid {
+                            errno_name: "ERR_ARGVALERR",
+                            message: format!("PathAccLim: {message}"),
+                        };
+                        match (on, value) {
+                            (false, None) => Ok(None),
+                            (false, Some(_)) => {
+                                Err(refuse(format!("\\{switch} is given but {what} is FALSE")))
+                            }
+                            (true, None) => Err(refuse(format!(
+                                "{what} is TRUE, so \\{switch} must give the limit"
+                            ))),
+                            // The manual's smallest limit is 0.1 m/s².
+                            (true, Some(a)) if a.is_finite() && a >= 0.1 => Ok(Some(a)),
+                            (true, Some(a)) => Err(refuse(format!(
+                                "\\{switch}:={a}: the limit is at least 0.1 m/s²"
+                            ))),
+                        }
+                    };
+                let acc = limit(on(0, "AccLim")?, "AccMax", "AccLim")?;
+                let decel = limit(on(1, "DecelLim")?, "DecelMax", "DecelLim")?;
+                self.planner.modes.path_acc_m_s2 = acc;
+                self.planner.modes.path_decel_m_s2 = decel;
                 Ok(())
             }
             "StopMove" | "StartMove" | "ClearPath" => self.stop_start_clear(request, clock),
@@ -831,6 +865,20 @@ impl MotionPort for RapidMotion {
                 Ok(self.jointtarget_value(&q))
             }
             "MToolTCPCalib" | "MToolRotCalib" => self.tool_calibration(request),
+            // The robot model's maximum TCP speed in mm/s (the sidecar's `max_tcp_speed_mm_s`).
+            "MaxRobSpeed" => Ok(Value::Num(
+                (self.planner.robot().max_tcp_speed_m_s * 1e3) as f32,
+            )),
+            // Decision: the virtual controller runs at the operator's full speed; there is no
+            // FlexPendant override to turn down, so the override is 100 % (`VelSet`, the
+            // program's own override, is not this one).
+            "CSpeedOverride" => Ok(Value::Num(100.0)),
+            // `\FromMoveTask` (the default here): StopMove of this program holds the robot.
+            // Decision: `\FromNonMoveTask` is FALSE: no other task can stop this robot in the
+            // model, since `StopMove \AllMotionTasks` from a task without a robot is refused.
+            "IsStopMoveAct" => Ok(Value::Bool(
+                args.named("FromNonMoveTask").is_none() && self.planner.is_stopped(),
+            )),
             "CalcRobT" => {
                 let r = args.required();
                 let q = self.joint_target(arg(&r, 0, "CalcRobT")?)?;
@@ -846,18 +894,8 @@ impl MotionPort for RapidMotion {
     }
 
     fn wait_in_pos(&mut self, clock: &mut VirtualClock) {
-        let recorder = Arc::clone(&self.recorder);
-        let mut guard = match recorder.lock() {
-            Ok(g) => g,
-            Err(poisoned) => poisoned.into_inner(),
-        };
-        self.planner.settle(
-            clock.now_ns(),
-            &mut ZoneSink {
-                inner: &mut *guard,
-                sup: &mut self.zones,
-            },
-        );
+        let now = clock.now_ns();
+        self.with_sink(|planner, sink| planner.settle(now, sink));
         self.wait = Some(MotionWait::Rest);
     }
 
@@ -935,23 +973,14 @@ impl MotionPort for RapidMotion {
             nums(&[9e9; 6]),
         ]);
         if stop != SearchStop::Continue {
-            let recorder = Arc::clone(&self.recorder);
-            let mut guard = match recorder.lock() {
-                Ok(g) => g,
-                Err(poisoned) => poisoned.into_inner(),
-            };
             // Decision: `\SStop` (a soft stop that may leave the path) stops on the path like
             // `\PStop`, as the model has no braking off the path; `\Stop` brakes as
             // `StopMove \Quick`.
-            self.planner.stop_and_clear(
-                hit_ns.max(clock.now_ns()),
-                stop == SearchStop::Quick,
-                &mut ZoneSink {
-                    inner: &mut *guard,
-                    sup: &mut self.zones,
-                },
-            );
-            if let Some(failure) = self.supervise(&mut guard) {
+            let at_ns = hit_ns.max(clock.now_ns());
+            self.with_sink(|planner, sink| {
+                planner.stop_and_clear(at_ns, stop == SearchStop::Quick, sink)
+            });
+            if let Some(failure) = self.supervise() {
                 return Err(failure);
             }
         }
@@ -980,18 +1009,8 @@ impl MotionPort for RapidMotion {
     }
 
     fn finish(&mut self, clock: &mut VirtualClock) -> Result<(), MotionFailure> {
-        let recorder = Arc::clone(&self.recorder);
-        let mut guard = match recorder.lock() {
-            Ok(g) => g,
-            Err(poisoned) => poisoned.into_inner(),
-        };
-        let end = self.planner.finish(
-            clock.now_ns(),
-            &mut ZoneSink {
-                inner: &mut *guard,
-                sup: &mut self.zones,
-            },
-        );
+        let now = clock.now_ns();
+        let end = self.with_sink(|planner, sink| planner.finish(now, sink));
         clock.advance_to(end);
         Ok(())
     }
@@ -1002,21 +1021,16 @@ impl MotionPort for RapidMotion {
         clock: &mut VirtualClock,
     ) -> Result<u32, MotionFailure> {
         let now = clock.now_ns();
-        let recorder = Arc::clone(&self.recorder);
-        let mut guard = match recorder.lock() {
-            Ok(g) => g,
-            Err(poisoned) => poisoned.into_inner(),
-        };
-        let number =
-            self.zone_request(request, now, &mut guard)
-                .map_err(|e| MotionFailure::Rapid {
-                    // Our decision: the manuals give no error numbers for these instructions.
-                    errno_name: "ERR_ARGVALERR",
-                    message: e.to_string(),
-                })?;
+        let number = self
+            .zone_request(request, now)
+            .map_err(|e| MotionFailure::Rapid {
+                // Our decision: the manuals give no error numbers for these instructions.
+                errno_name: "ERR_ARGVALERR",
+                message: e.to_string(),
+            })?;
         // Supervision starts at the robot's present position: a WZLimSup zone the planned motion
         // would enter stops the robot before it.
-        match self.supervise(&mut guard) {
+        match self.supervise() {
             Some(failure) => Err(failure),
             None => Ok(number),
         }
@@ -1025,6 +1039,72 @@ impl MotionPort for RapidMotion {
     fn zone_signals(&mut self, signals: &mut SignalTable) -> bool {
         // While zones exist the task must see the changes that fell due, new or planned before.
         self.zones.flush(signals) || !self.zones.is_idle()
+    }
+
+    fn trigger_events(
+        &mut self,
+        now_ns: u64,
+        signals: &SignalTable,
+        out: &mut Vec<(u64, TriggerEvent)>,
+    ) {
+        if !self.zones.has_events() {
+            return;
+        }
+        let mut due = Vec::new();
+        self.zones.due_events(&self.planner, now_ns, &mut due);
+        for (t_ns, o) in due {
+            match o.action {
+                TriggerAction::Interrupt(n) => out.push((t_ns, TriggerEvent::Interrupt(n))),
+                TriggerAction::Routine(r) => out.push((t_ns, TriggerEvent::Routine(r))),
+                TriggerAction::Check {
+                    signal,
+                    relation,
+                    value,
+                    stop,
+                    interrupt,
+                } => {
+                    let Some(s) = signals.get(signal) else {
+                        continue;
+                    };
+                    if crate::exec::trigg::relation_holds(relation, s.value, value) {
+                        continue;
+                    }
+                    let message = format!(
+                        "TriggCheckIO: {} is {}, the check wanted {} {}{}",
+                        s.name,
+                        s.value,
+                        ["<", "<=", "=", "<>", ">=", ">"]
+                            .get(usize::from(relation.saturating_sub(1)))
+                            .unwrap_or(&"?"),
+                        value,
+                        if stop {
+                            "; the robot stops on its path"
+                        } else {
+                            ""
+                        }
+                    );
+                    self.with_recorder(|r| {
+                        r.note(ns_to_s(t_ns), "trigger_check_failed", None, Some(message))
+                    });
+                    if stop {
+                        // The robot brakes from the present, as StopMove \Quick would.
+                        self.with_sink(|planner, sink| planner.stop_move(now_ns, true, sink));
+                        // A braking path is a prefix of the path already supervised, so no
+                        // WZLimSup stop can come of it; the outputs are planned again.
+                        let _ = self.supervise();
+                    }
+                    out.push((t_ns, TriggerEvent::Interrupt(interrupt)));
+                }
+                TriggerAction::Set { .. } => {}
+            }
+        }
+    }
+
+    fn next_trigger_event_ns(&self) -> Option<u64> {
+        if !self.zones.has_events() {
+            return None;
+        }
+        self.zones.next_event_ns(&self.planner)
     }
 }
 
@@ -1184,6 +1264,14 @@ fn wobj_data(v: &Value) -> Result<WorkObject, MotionFailure> {
             "wobjdata.oframe",
         )?,
     })
+}
+
+/// The recorder, also when a panic elsewhere poisoned its lock (it holds plain data).
+fn lock(recorder: &Mutex<Recorder>) -> MutexGuard<'_, Recorder> {
+    match recorder.lock() {
+        Ok(g) => g,
+        Err(poisoned) => poisoned.into_inner(),
+    }
 }
 
 fn nums(values: &[f64]) -> Value {

@@ -110,7 +110,22 @@ impl PathProfile {
     /// very short paths (limits many orders of magnitude above the unit distance) stay well
     /// conditioned.
     pub fn single(v: f64, a: f64, j: f64, time_s: Option<f64>) -> Result<PathProfile, MotionError> {
-        let limits = DofLimits::symmetric(v, a, j);
+        PathProfile::single_asymmetric(v, a, a, j, time_s)
+    }
+
+    /// As [`PathProfile::single`], with the speed rising at most at `a_up` and falling at most
+    /// at `a_down` (`PathAccLim`).
+    pub fn single_asymmetric(
+        v: f64,
+        a_up: f64,
+        a_down: f64,
+        j: f64,
+        time_s: Option<f64>,
+    ) -> Result<PathProfile, MotionError> {
+        let limits = DofLimits {
+            min_acceleration: -a_down,
+            ..DofLimits::symmetric(v, a_up, j)
+        };
         let profile = match time_s {
             Some(t) => otg::with_duration(DofState::at(0.0), DofState::at(1.0), limits, t)?,
             None => otg::time_optimal(DofState::at(0.0), DofState::at(1.0), limits)?,

@@ -187,6 +187,10 @@ pub struct Modes {
     pub acc_pct: f64,
     /// `AccSet` ramp (jerk) in percent.
     pub ramp_pct: f64,
+    /// `PathAccLim`: the limits of the TCP's acceleration and deceleration along the path, when
+    /// on.
+    pub path_acc_m_s2: Option<f64>,
+    pub path_decel_m_s2: Option<f64>,
 }
 
 impl Default for Modes {
@@ -199,6 +203,8 @@ impl Default for Modes {
             vel_max_m_s: 5.0,
             acc_pct: 100.0,
             ramp_pct: 100.0,
+            path_acc_m_s2: None,
+            path_decel_m_s2: None,
         }
     }
 }

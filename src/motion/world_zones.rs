@@ -12,6 +12,7 @@
 //!
 //! With no zone defined nothing here runs: the planner's samples go straight to the recorder.
 
+use crate::controller::TriggerAction;
 use crate::controller::signals::{Change, SignalTable};
 use crate::controller::world_zones::{Volume, WorldZones, Zone, ZoneAction};
 use crate::kinematics::Pose;
@@ -56,18 +57,28 @@ pub struct Supervisor {
     triggers: Vec<TriggerOutput>,
     /// Trigger outputs planned from the planner's trigger points and not yet reached.
     planned_triggers: Vec<(u32, Change)>,
+    /// Trigger points with an action in the program task (`TriggInt` …) whose sample was
+    /// emitted and which were not handed to the program yet: time (ns) and output.
+    fired: Vec<(u64, TriggerOutput)>,
     /// The cycle in ns (ticks → time).
     cycle_ns: u64,
 }
 
-/// The output a trigger point sets: `signal` to `value`, `offset_ns` after the TCP reaches the
-/// point (negative: before, `TriggEquip`'s lag).
+/// What trigger point `n` does, `offset_ns` after the TCP reaches it (negative: before,
+/// `TriggEquip`'s lag).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct TriggerOutput {
     pub n: u32,
-    pub signal: u32,
-    pub value: f64,
+    pub action: TriggerAction,
     pub offset_ns: i64,
+}
+
+impl TriggerOutput {
+    /// When the action happens if the TCP reaches the point at `t_ns`.
+    fn time_ns(&self, t_ns: u64) -> u64 {
+        let t = i128::from(t_ns) + i128::from(self.offset_ns);
+        t.clamp(0, i128::from(u64::MAX)) as u64
+    }
 }
 
 /// The first sample in a `WZLimSup` zone, found by [`Supervisor::replan`].
@@ -107,12 +118,71 @@ impl Supervisor {
     /// The time (ns) the output of trigger `n` changes when the TCP reaches it at `t_ns`.
     fn trigger_change(&self, n: u32, t_ns: u64) -> Option<Change> {
         let o = self.triggers.iter().find(|o| o.n == n)?;
-        let t = i128::from(t_ns) + i128::from(o.offset_ns);
+        let TriggerAction::Set { signal, value } = o.action else {
+            return None;
+        };
         Some(Change {
-            t_ns: t.clamp(0, i128::from(u64::MAX)) as u64,
-            signal: o.signal,
-            value: o.value,
+            t_ns: o.time_ns(t_ns),
+            signal,
+            value,
         })
+    }
+
+    /// Whether some trigger point still to come acts in the program task.
+    #[inline]
+    pub fn has_events(&self) -> bool {
+        !self.fired.is_empty() || self.triggers.iter().any(|o| o.action.is_event())
+    }
+
+    /// The trigger points acting in the program task that the TCP passed by `now_ns`, in time
+    /// order, into `out`; each is handed over once. A planned time at or before now is final:
+    /// the path up to the present no longer changes.
+    pub fn due_events(
+        &mut self,
+        planner: &Planner,
+        now_ns: u64,
+        out: &mut Vec<(u64, TriggerOutput)>,
+    ) {
+        let first = out.len();
+        let mut i = 0;
+        while i < self.fired.len() {
+            if self.fired[i].0 <= now_ns {
+                out.push(self.fired.remove(i));
+            } else {
+                i += 1;
+            }
+        }
+        let cycle = self.cycle_ns;
+        let triggers = &self.triggers;
+        planner.planned_triggers(|tick, n| {
+            if let Some(o) = triggers.iter().find(|o| o.n == n && o.action.is_event()) {
+                let t = o.time_ns(tick.saturating_mul(cycle));
+                if t <= now_ns {
+                    out.push((t, *o));
+                }
+            }
+        });
+        for (_, o) in &out[first..] {
+            self.triggers.retain(|x| x.n != o.n);
+        }
+        out[first..].sort_by_key(|(t, o)| (*t, o.n));
+    }
+
+    /// The time (ns) of the next trigger point acting in the program task, as planned now.
+    pub fn next_event_ns(&self, planner: &Planner) -> Option<u64> {
+        let mut next = self.fired.iter().map(|(t, _)| *t).min();
+        let cycle = self.cycle_ns;
+        planner.planned_triggers(|tick, n| {
+            if let Some(o) = self
+                .triggers
+                .iter()
+                .find(|o| o.n == n && o.action.is_event())
+            {
+                let t = o.time_ns(tick.saturating_mul(cycle));
+                next = Some(next.map_or(t, |x| x.min(t)));
+            }
+        });
+        next
     }
 
     /// Plans the outputs of the trigger points still to come.
@@ -137,6 +207,15 @@ impl Supervisor {
 
     /// An emitted trigger event: its output is final.
     fn on_trigger(&mut self, n: u32, t_ns: u64) {
+        if let Some(&o) = self
+            .triggers
+            .iter()
+            .find(|o| o.n == n && o.action.is_event())
+        {
+            self.fired.push((o.time_ns(t_ns), o));
+            self.triggers.retain(|o| o.n != n);
+            return;
+        }
         match self.planned_triggers.iter().position(|(m, _)| *m == n) {
             Some(j) => {
                 self.planned_triggers.remove(j);

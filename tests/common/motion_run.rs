@@ -1,5 +1,6 @@
 //! One `rapidvc run` of a motion fixture with its events and trace, run twice for bit-identical
-//! output: `tests/fixtures/<folder>/<case>.mod` with the expected TP output in `<case>.out`,
+//! output: `tests/fixtures/<folder>/<case>.mod` (or a controller backup in the folder `<case>/`)
+//! with the expected TP output in `<case>.out`,
 //! optionally `<case>.err` (lines the error report must contain; the run must then fail),
 //! `<case>.events` (events that must appear, see [`super::event_matches`]) and `<case>.io.toml`
 //! (the signal table and stimuli, `--io`).
@@ -42,6 +43,24 @@ impl Run {
             .unwrap_or_else(|| panic!("no {event} event"))
     }
 
+    /// The times (s) and values of the signal's changes in the events file.
+    pub fn signal_changes(&self, name: &str) -> Vec<(f64, f64)> {
+        self.events
+            .iter()
+            .filter(|e| e.get("event").and_then(|v| v.as_str()) == Some("signal_change"))
+            .filter(|e| e.get("signal").and_then(|v| v.as_str()) == Some(name))
+            .filter_map(|e| Some((e.get("t_s")?.as_f64()?, e.get("value")?.as_f64()?)))
+            .collect()
+    }
+
+    /// The index of the trace row at `t_s` exactly (to the printed precision).
+    pub fn row_index(&self, t_s: f64) -> usize {
+        self.rows
+            .iter()
+            .position(|r| (r[0] - t_s).abs() < 1e-9)
+            .unwrap_or_else(|| panic!("no trace row at {t_s} s"))
+    }
+
     /// The number at the end of the TP line that starts with `prefix`.
     pub fn tp_number(&self, prefix: &str) -> f64 {
         self.events
@@ -74,7 +93,15 @@ fn temp(name: &str, ext: &str, n: u32) -> PathBuf {
 fn run_once(dir: &Path, name: &str, n: u32) -> (Vec<u8>, String, bool, String, String) {
     let (events_path, trace_path) = (temp(name, "jsonl", n), temp(name, "csv", n));
     let mut cmd = Command::new(env!("CARGO_BIN_EXE_rapidvc"));
-    cmd.current_dir(dir).arg("run").arg(format!("{name}.mod"));
+    // Run in the fixture folder, so the locations in messages carry the file name only; a folder
+    // is a controller backup (SYS.cfg, event routines).
+    cmd.current_dir(dir)
+        .arg("run")
+        .arg(if dir.join(name).is_dir() {
+            name.to_string()
+        } else {
+            format!("{name}.mod")
+        });
     // Signals and stimuli of the case, when it has them.
     let io = format!("{name}.io.toml");
     if dir.join(&io).is_file() {
