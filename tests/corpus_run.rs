@@ -138,7 +138,7 @@ impl SignalFinder<'_> {
                     if !self.declared.contains(&key) {
                         self.found
                             .entry(key)
-                            .or_insert_with(|| (id.name.clone(), *kind));
+                            .or_insert_with(|| (id.name.as_str().to_owned(), *kind));
                     }
                 }
             }
@@ -543,7 +543,7 @@ fn run_folder(folder: &Path, tally: &mut Tally) -> Vec<String> {
     } else {
         routines(&report)
             .filter(|r| r.kind == RoutineKind::Proc && r.params.is_empty() && !r.partial)
-            .map(|r| r.name.name.clone())
+            .map(|r| r.name.name.as_str().to_owned())
             .collect()
     };
     if entries.is_empty() {

@@ -284,7 +284,7 @@ impl Lowerer {
                         continue;
                     }
                     let ty = self.types.add_record(RecordDef {
-                        name: r.name.name.clone(),
+                        name: r.name.name.as_str().to_owned(),
                         fields: Vec::new(),
                     });
                     pending.push((ty, r));
@@ -325,7 +325,7 @@ impl Lowerer {
             let mut fields = Vec::new();
             for f in &r.fields {
                 match self.types.lookup(&f.type_name.name) {
-                    Some(t) => fields.push((f.name.key(), f.name.name.clone(), t)),
+                    Some(t) => fields.push((f.name.key(), f.name.name.as_str().to_owned(), t)),
                     None => self.err(
                         "E1002",
                         f.type_name.span,
@@ -436,7 +436,7 @@ impl Lowerer {
                     self.pers_decls.push((d.span, slot));
                 }
                 self.globals.push(GlobalIr {
-                    name: d.name.name.clone(),
+                    name: d.name.name.as_str().to_owned(),
                     ty: tya,
                     constant,
                     shared_pers: pers && d.scope == ast::Scope::Global,
@@ -508,7 +508,7 @@ impl Lowerer {
                             nslots - 1
                         };
                         params.push(ParamIr {
-                            name: p.name.name.clone(),
+                            name: p.name.name.as_str().to_owned(),
                             mode: p.mode,
                             optional: p.optional,
                             by_ref,
@@ -538,7 +538,7 @@ impl Lowerer {
                     self.routine_map.insert(key, id);
                 }
                 self.sigs.push(RoutineSig {
-                    name: r.name.name.clone(),
+                    name: r.name.name.as_str().to_owned(),
                     kind,
                     params,
                     module: m,
@@ -1894,17 +1894,18 @@ impl Lowerer {
     fn late_arg(&mut self, a: &ast::Arg) -> L<LArg> {
         let (kind, value) = match &a.kind {
             ArgKind::Required { name, value } => (
-                LArgKind::Required(name.as_ref().map(|n| n.name.clone())),
+                LArgKind::Required(name.as_ref().map(|n| n.name.as_str().to_owned())),
                 Some(value),
             ),
-            ArgKind::Optional { name, value } => {
-                (LArgKind::Optional(name.name.clone()), value.as_ref())
-            }
+            ArgKind::Optional { name, value } => (
+                LArgKind::Optional(name.name.as_str().to_owned()),
+                value.as_ref(),
+            ),
             ArgKind::Conditional { name, param } => {
                 let (cp, e) = self.cond_param(param)?;
                 let ex = self.expr(&e, None)?.0;
                 return Some(LArg {
-                    kind: LArgKind::Conditional(name.name.clone(), cp),
+                    kind: LArgKind::Conditional(name.name.as_str().to_owned(), cp),
                     ex: Some(ex),
                     span: a.span,
                 });
@@ -1924,7 +1925,7 @@ impl Lowerer {
 
 fn span_name(e: &Expr) -> String {
     match &e.kind {
-        ExprKind::Name(id) => id.name.clone(),
+        ExprKind::Name(id) => id.name.as_str().to_owned(),
         _ => "expression".into(),
     }
 }

@@ -127,7 +127,7 @@ pub fn initialised_shared<'m>(modules: impl IntoIterator<Item = &'m ast::Module>
                     && d.scope == ast::Scope::Global
                     && d.init.is_some() =>
             {
-                Some(d.name.name.to_ascii_lowercase())
+                Some(d.name.name.as_str().to_ascii_lowercase())
             }
             _ => None,
         })
@@ -177,7 +177,7 @@ pub fn pers_edits(
             None => {
                 let initialised = decls.iter().any(|(o, s)| *s == slot && o.init.is_some())
                     || (d.scope == ast::Scope::Global
-                        && shared_initialised.contains(&d.name.name.to_ascii_lowercase()));
+                        && shared_initialised.contains(&d.name.name.as_str().to_ascii_lowercase()));
                 let first = !decls[..i].iter().any(|(_, s)| *s == slot);
                 if !initialised && first && !given.contains(&slot) {
                     given.push(slot);

@@ -7,6 +7,10 @@
 
 use std::fmt;
 
+/// The text of a name. Names of up to 24 bytes (nearly all of them) are stored inline, so
+/// building the tree allocates nothing for them.
+pub type Name = compact_str::CompactString;
+
 /// Index of a source file in the loader's source map.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub struct FileId(pub u32);
@@ -64,12 +68,12 @@ impl Eq for Span {}
 /// A name as written in the source.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct Ident {
-    pub name: String,
+    pub name: Name,
     pub span: Span,
 }
 
 impl Ident {
-    pub fn new(name: impl Into<String>, span: Span) -> Self {
+    pub fn new(name: impl Into<Name>, span: Span) -> Self {
         Self {
             name: name.into(),
             span,
@@ -78,7 +82,7 @@ impl Ident {
 
     /// The case-folded name used for lookups (RAPID names are ASCII-case-insensitive).
     pub fn key(&self) -> String {
-        self.name.to_ascii_lowercase()
+        self.name.as_str().to_ascii_lowercase()
     }
 
     /// Case-insensitive comparison with another name.

@@ -203,7 +203,7 @@ impl Printer {
             }
             StmtKind::Call { callee, args } => {
                 let mut t = match callee {
-                    Callee::Name(n) => n.name.clone(),
+                    Callee::Name(n) => n.name.as_str().to_owned(),
                     Callee::Late(e) => format!("%{}%", print_expr(e)),
                 };
                 if !args.is_empty() {

@@ -114,7 +114,11 @@ impl SourceIndex {
         for m in modules {
             for item in &m.items {
                 if let ast::Item::Routine(r) = item {
-                    routines.push((r.span, m.name.name.clone(), r.name.name.clone()));
+                    routines.push((
+                        r.span,
+                        m.name.name.as_str().to_owned(),
+                        r.name.name.as_str().to_owned(),
+                    ));
                 }
             }
         }

@@ -255,7 +255,7 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
                     );
                 }
                 Arc::make_mut(&mut self.modules).push(ModuleInfo {
-                    name: m.name.name.clone(),
+                    name: m.name.name.as_str().to_owned(),
                     file: unit.file,
                     unit: ui,
                     index: mi,
@@ -277,7 +277,7 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
                         _ => continue,
                     };
                     let def = TypeDef {
-                        name: name.name.clone(),
+                        name: name.name.as_str().to_owned(),
                         kind: TypeKind::Opaque,
                         class: ValueClass::Value,
                         pack: None,
@@ -323,7 +323,7 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
                             ));
                         }
                         fields.push(Field {
-                            name: f.name.name.clone(),
+                            name: f.name.name.as_str().to_owned(),
                             ty,
                         });
                     }
@@ -441,7 +441,7 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
         };
         Arc::make_mut(&mut self.const_nums).push(value);
         Arc::make_mut(&mut self.data).push(DataSym {
-            name: d.name.name.clone(),
+            name: d.name.name.as_str().to_owned(),
             ty: Ty {
                 id: ty,
                 dims: d.dims.len() as u8,
@@ -479,7 +479,7 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
         let switch = p.type_name.eq_name("switch");
         let ty = self.resolve_type(module, &p.type_name);
         ParamSig {
-            name: p.name.name.clone(),
+            name: p.name.name.as_str().to_owned(),
             ty: ParamType::One(ty),
             mode: match p.mode {
                 ast::ParamMode::In => Mode::In,
@@ -513,10 +513,10 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
         }
         let id = RoutineId(self.routines.len() as u32);
         Arc::make_mut(&mut self.routines).push(RoutineSym {
-            name: r.name.name.clone(),
+            name: r.name.name.as_str().to_owned(),
             kind,
             sig: std::sync::Arc::new(Signature {
-                name: r.name.name.clone(),
+                name: r.name.name.as_str().to_owned(),
                 class: if kind == RoutineKind::Func {
                     RoutineClass::Function
                 } else {
@@ -1192,7 +1192,7 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
             }
         })();
         if let (Some(misses), Found::Predef(_) | Found::None) = (&mut self.signal_misses, &found) {
-            misses.push(name.name.to_ascii_lowercase());
+            misses.push(name.name.as_str().to_ascii_lowercase());
         }
         match found {
             Found::Data(d) => Ok(d),
@@ -2139,7 +2139,7 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
             if self.signals.get(&n.name).is_none() {
                 self.signals.insert(&n.name, self.io_signals.len());
                 self.io_signals.push(IoSignal {
-                    name: n.name.clone(),
+                    name: n.name.as_str().to_owned(),
                     ty: id,
                     first_use: n.span,
                 });
