@@ -19,15 +19,6 @@ fn check(name: &str) -> Run {
 /// One 4 ms interpolation cycle.
 const CYCLE_S: f64 = 0.004;
 
-/// The time of the first trace row from `from_s` on whose TCP satisfies `past`.
-fn first_row(run: &Run, from_s: f64, past: impl Fn([f64; 3]) -> bool) -> f64 {
-    run.rows
-        .iter()
-        .find(|r| r[0] >= from_s - 1e-9 && past(run.tcp(r)))
-        .map(|r| r[0])
-        .expect("the TCP gets there")
-}
-
 /// The times of the pendant lines `text`.
 fn written(run: &Run, text: &str) -> Vec<f64> {
     run.times("tp_write", "message", text)
@@ -45,13 +36,13 @@ fn trigg_int() {
     let start = written(&run, "start trigger");
     assert_eq!(start.len(), 2, "the start trigger on both lines: {start:?}");
     // 50 mm after the start of the line from y = -100, and of the line back from y = 100.
-    let t1 = first_row(&run, lines[0], |p| p[1] >= -50.0);
+    let t1 = run.first_row(lines[0], |p| p[1] >= -50.0);
     assert!(
         close(start[0], t1),
         "first at {} s, TCP there at {t1} s",
         start[0]
     );
-    let t2 = first_row(&run, lines[1], |p| p[1] <= 50.0);
+    let t2 = run.first_row(lines[1], |p| p[1] <= 50.0);
     assert!(
         close(start[1], t2),
         "second at {} s, TCP there at {t2} s",
@@ -59,7 +50,7 @@ fn trigg_int() {
     );
     // 30 mm before the end at y = 100.
     let end = written(&run, "end trigger");
-    let t3 = first_row(&run, lines[0], |p| p[1] >= 70.0);
+    let t3 = run.first_row(lines[0], |p| p[1] >= 70.0);
     assert!(
         end.len() == 1 && close(end[0], t3),
         "{end:?}, TCP there at {t3} s"
@@ -90,21 +81,11 @@ fn move_sync() {
     // In the corner at p3: the middle of the corner path, which is symmetric about the bisector
     // of the corner, so the sample there is the one nearest to p3, and the robot is moving.
     let t = written(&run, "at p3")[0];
-    let dist = |r: &Vec<f64>| {
-        let p = run.tcp(r);
-        ((p[0] - 450.0).powi(2) + (p[1] - 100.0).powi(2) + (p[2] - 400.0).powi(2)).sqrt()
-    };
     let (from, to) = (
         run.times("move_start", "instruction", "MoveLSync")[1],
         run.times("fine_point_reached", "instruction", "MoveL")[0],
     );
-    let nearest = run
-        .rows
-        .iter()
-        .filter(|r| r[0] >= from && r[0] <= to)
-        .min_by(|a, b| dist(a).total_cmp(&dist(b)))
-        .map(|r| r[0])
-        .expect("samples");
+    let nearest = run.nearest_row(from, to, [450.0, 100.0, 400.0]);
     assert!(
         (t - nearest).abs() <= 2.0 * CYCLE_S + 1e-9,
         "at p3 at {t} s, nearest to p3 at {nearest} s"
@@ -131,7 +112,7 @@ fn check_io() {
     let lines = run.times("move_start", "instruction", "TriggL");
     // The failed check 50 mm after the start of the first line.
     let fail = written(&run, "di1 was not 1");
-    let t1 = first_row(&run, lines[0], |p| p[1] >= -50.0);
+    let t1 = run.first_row(lines[0], |p| p[1] >= -50.0);
     assert!(
         fail.len() == 1 && close(fail[0], t1),
         "{fail:?}, TCP there at {t1} s"
@@ -141,7 +122,7 @@ fn check_io() {
     assert!(written(&run, "do1 was 1, must not run").is_empty());
     // \StopMove: 100 mm after the start of the line back (y = 0) the robot brakes on the path,
     // stands still while the TRAP waits 0.5 s, and goes on to p1 after StartMove.
-    let t2 = first_row(&run, lines[1], |p| p[1] <= 0.0);
+    let t2 = run.first_row(lines[1], |p| p[1] <= 0.0);
     let stopped = written(&run, "stopped, moving TRUE");
     assert!(
         stopped.len() == 1 && close(stopped[0], t2),

@@ -17,15 +17,6 @@ fn check(name: &str) -> Run {
 /// One 4 ms interpolation cycle.
 const CYCLE_S: f64 = 0.004;
 
-/// The time of the first trace row from `from_s` on whose TCP satisfies `past`.
-fn first_row(run: &Run, from_s: f64, past: impl Fn([f64; 3]) -> bool) -> f64 {
-    run.rows
-        .iter()
-        .find(|r| r[0] >= from_s - 1e-9 && past(run.tcp(r)))
-        .map(|r| r[0])
-        .expect("the TCP gets there")
-}
-
 /// The single change of `signal` in the events, at its time.
 fn change(run: &Run, signal: &str) -> f64 {
     let t = run.times("signal_change", "signal", signal);
@@ -43,10 +34,10 @@ fn trigg_line() {
         .copied()
         .unwrap_or(start);
     // 50 mm after the start of the line from y = -100.
-    let t1 = first_row(&run, line_start, |p| p[1] >= -50.0);
+    let t1 = run.first_row(line_start, |p| p[1] >= -50.0);
     assert!((change(&run, "do1") - t1).abs() < 1e-9, "do1 at {t1} s");
     // 30 mm before its end at y = 100.
-    let t2 = first_row(&run, line_start, |p| p[1] >= 70.0);
+    let t2 = run.first_row(line_start, |p| p[1] >= 70.0);
     assert!((change(&run, "do2") - t2).abs() < 1e-9, "do2 at {t2} s");
     // 0.2 s before the robot stands on p2 (on the cycle at or before).
     let fine = run.times("fine_point_reached", "instruction", "TriggL")[0];
@@ -57,14 +48,14 @@ fn trigg_line() {
     );
     // TriggEquip leads by 0.1 s: set 0.1 s before the TCP is 100 mm along (0.1 as a 32-bit
     // `num` is 0.1 + 1.5e-9, hence the tolerance here and below).
-    let t4 = first_row(&run, line_start, |p| p[1] >= 0.0);
+    let t4 = run.first_row(line_start, |p| p[1] >= 0.0);
     assert!(
         (change(&run, "do4") - (t4 - 0.1)).abs() < 1e-6,
         "do4 0.1 s before {t4} s"
     );
     // The second line from p2: go1 is 7 from 0.05 s after the TCP is 20 mm along.
     let second = run.times("move_start", "instruction", "TriggL")[1];
-    let t5 = first_row(&run, second, |p| p[1] <= 80.0);
+    let t5 = run.first_row(second, |p| p[1] <= 80.0);
     assert!(
         (change(&run, "go1") - (t5 + 0.05)).abs() < 1e-6,
         "go1 0.05 s after {t5} s"
@@ -80,22 +71,12 @@ fn move_do() {
     // In a corner: in the middle of the corner path, which passes p3 at a distance and is
     // symmetric about the bisector of the corner: the sample there is the one nearest to p3.
     let t2 = change(&run, "do2");
-    let dist = |r: &Vec<f64>| {
-        let p = run.tcp(r);
-        ((p[0] - 450.0).powi(2) + (p[1] - 100.0).powi(2) + (p[2] - 400.0).powi(2)).sqrt()
-    };
     // The corner between the fly-by MoveLDO to p3 and the MoveL back to p2.
     let (from, to) = (
         run.times("move_start", "instruction", "MoveLDO")[1],
         run.times("fine_point_reached", "instruction", "MoveL")[0],
     );
-    let nearest = run
-        .rows
-        .iter()
-        .filter(|r| r[0] >= from && r[0] <= to)
-        .min_by(|a, b| dist(a).total_cmp(&dist(b)))
-        .map(|r| r[0])
-        .expect("samples");
+    let nearest = run.nearest_row(from, to, [450.0, 100.0, 400.0]);
     assert!(
         (t2 - nearest).abs() <= 2.0 * CYCLE_S + 1e-9,
         "do2 at {t2} s, nearest to p3 at {nearest} s"

@@ -95,18 +95,48 @@ pub enum TriggerAction {
     Set { signal: u32, value: f64 },
     /// Raises interrupt number `n`.
     Interrupt(i32),
-    /// Compares `signal` with `value` by `relation` (`opnum`: 1 LT, 2 LTEQ, 3 EQ, 4 NOTEQ, 5 GTEQ,
-    /// 6 GT); when the comparison fails it raises `interrupt` and, with `stop`, stops the robot
-    /// on its path first.
-    Check {
-        signal: u32,
-        relation: u8,
-        value: f64,
-        stop: bool,
-        interrupt: i32,
-    },
+    /// `TriggCheckIO`: a check of a signal.
+    Check(SignalCheck),
     /// Runs the procedure with this routine id at TRAP level.
     Routine(u32),
+}
+
+/// A check of `signal` against `value` by `relation` (`opnum`: 1 LT, 2 LTEQ, 3 EQ, 4 NOTEQ,
+/// 5 GTEQ, 6 GT); when the comparison fails it raises `interrupt` and, with `stop`, stops the
+/// robot on its path first.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SignalCheck {
+    pub signal: u32,
+    pub relation: u8,
+    pub value: f64,
+    pub stop: bool,
+    pub interrupt: i32,
+}
+
+impl SignalCheck {
+    /// Whether the signal's value `v` passes the check.
+    pub fn holds(&self, v: f64) -> bool {
+        match self.relation {
+            1 => v < self.value,
+            2 => v <= self.value,
+            3 => v == self.value,
+            4 => v != self.value,
+            5 => v >= self.value,
+            _ => v > self.value,
+        }
+    }
+
+    /// The relation as RAPID writes it.
+    pub fn relation_text(&self) -> &'static str {
+        match self.relation {
+            1 => "LT",
+            2 => "LTEQ",
+            3 => "EQ",
+            4 => "NOTEQ",
+            5 => "GTEQ",
+            _ => "GT",
+        }
+    }
 }
 
 impl TriggerAction {

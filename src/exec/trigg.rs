@@ -40,7 +40,7 @@ use super::interp::{Machine, R};
 use super::ir::{BArg, RoutineKindIr};
 use super::value::Value;
 use crate::controller::signals::SignalKind;
-use crate::controller::{MotionArg, TriggerAction, TriggerEvent};
+use crate::controller::{MotionArg, SignalCheck, TriggerAction, TriggerEvent};
 
 /// The trigger-point instructions.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -77,13 +77,13 @@ pub fn decode(v: &Value) -> Option<TriggData> {
             value: n(4)?,
         },
         2 => TriggerAction::Interrupt(n(7)? as i32),
-        3 => TriggerAction::Check {
+        3 => TriggerAction::Check(SignalCheck {
             signal: n(3)? as u32,
             relation: n(6)? as u8,
             value: n(4)?,
             stop: n(8)? != 0.0,
             interrupt: n(7)? as i32,
-        },
+        }),
         _ => return None,
     };
     Some(TriggData {
@@ -98,13 +98,7 @@ fn encode(t: &TriggData) -> Value {
     let (kind, signal, value, relation, interrupt, stop) = match t.action {
         TriggerAction::Set { signal, value } => (1, signal, value, 0, 0, false),
         TriggerAction::Interrupt(n) => (2, 0, 0.0, 0, n, false),
-        TriggerAction::Check {
-            signal,
-            relation,
-            value,
-            stop,
-            interrupt,
-        } => (3, signal, value, relation, interrupt, stop),
+        TriggerAction::Check(c) => (3, c.signal, c.value, c.relation, c.interrupt, c.stop),
         // A procedure is ordered by the move instruction itself (`MoveLSync`), never stored.
         TriggerAction::Routine(_) => (0, 0, 0.0, 0, 0, false),
     };
@@ -264,25 +258,13 @@ fn check(m: &mut Machine<'_, '_>, a: &[BArg]) -> R<TriggerAction> {
     // `CheckValue` or `CheckDvalue`: the one required argument in this place, num or dnum.
     let value = bi::m_num(m, a, 6)?;
     let stop = a.get(7).is_some_and(|x| m.arg_given(x));
-    Ok(TriggerAction::Check {
+    Ok(TriggerAction::Check(SignalCheck {
         signal,
         relation: relation as u8,
         value,
         stop,
         interrupt: interrupt(m, a, 8)?,
-    })
-}
-
-/// Whether `v relation reference` holds (`opnum`: 1 LT, 2 LTEQ, 3 EQ, 4 NOTEQ, 5 GTEQ, 6 GT).
-pub fn relation_holds(relation: u8, v: f64, reference: f64) -> bool {
-    match relation {
-        1 => v < reference,
-        2 => v <= reference,
-        3 => v == reference,
-        4 => v != reference,
-        5 => v >= reference,
-        _ => v > reference,
-    }
+    }))
 }
 
 /// `MoveLSync`/`MoveJSync`/`MoveCSync`: the procedure `ProcName` becomes the routine id the motion

@@ -1056,28 +1056,20 @@ impl MotionPort for RapidMotion {
             match o.action {
                 TriggerAction::Interrupt(n) => out.push((t_ns, TriggerEvent::Interrupt(n))),
                 TriggerAction::Routine(r) => out.push((t_ns, TriggerEvent::Routine(r))),
-                TriggerAction::Check {
-                    signal,
-                    relation,
-                    value,
-                    stop,
-                    interrupt,
-                } => {
-                    let Some(s) = signals.get(signal) else {
+                TriggerAction::Check(check) => {
+                    let Some(s) = signals.get(check.signal) else {
                         continue;
                     };
-                    if crate::exec::trigg::relation_holds(relation, s.value, value) {
+                    if check.holds(s.value) {
                         continue;
                     }
                     let message = format!(
                         "TriggCheckIO: {} is {}, the check wanted {} {}{}",
                         s.name,
                         s.value,
-                        ["<", "<=", "=", "<>", ">=", ">"]
-                            .get(usize::from(relation.saturating_sub(1)))
-                            .unwrap_or(&"?"),
-                        value,
-                        if stop {
+                        check.relation_text(),
+                        check.value,
+                        if check.stop {
                             "; the robot stops on its path"
                         } else {
                             ""
@@ -1086,14 +1078,14 @@ impl MotionPort for RapidMotion {
                     self.with_recorder(|r| {
                         r.note(ns_to_s(t_ns), "trigger_check_failed", None, Some(message))
                     });
-                    if stop {
+                    if check.stop {
                         // The robot brakes from the present, as StopMove \Quick would.
                         self.with_sink(|planner, sink| planner.stop_move(now_ns, true, sink));
                         // A braking path is a prefix of the path already supervised, so no
                         // WZLimSup stop can come of it; the outputs are planned again.
                         let _ = self.supervise();
                     }
-                    out.push((t_ns, TriggerEvent::Interrupt(interrupt)));
+                    out.push((t_ns, TriggerEvent::Interrupt(check.interrupt)));
                 }
                 TriggerAction::Set { .. } => {}
             }

@@ -61,6 +61,29 @@ impl Run {
             .unwrap_or_else(|| panic!("no trace row at {t_s} s"))
     }
 
+    /// The time of the first trace row from `from_s` on whose TCP satisfies `past`.
+    pub fn first_row(&self, from_s: f64, past: impl Fn([f64; 3]) -> bool) -> f64 {
+        self.rows
+            .iter()
+            .find(|r| r[0] >= from_s - 1e-9 && past(self.tcp(r)))
+            .map(|r| r[0])
+            .expect("the TCP gets there")
+    }
+
+    /// The time of the trace row from `from_s` to `to_s` whose TCP is nearest to `point_mm`.
+    pub fn nearest_row(&self, from_s: f64, to_s: f64, point_mm: [f64; 3]) -> f64 {
+        let dist = |r: &Vec<f64>| {
+            let p = self.tcp(r);
+            (0..3).map(|i| (p[i] - point_mm[i]).powi(2)).sum::<f64>()
+        };
+        self.rows
+            .iter()
+            .filter(|r| r[0] >= from_s && r[0] <= to_s)
+            .min_by(|a, b| dist(a).total_cmp(&dist(b)))
+            .map(|r| r[0])
+            .expect("samples in the interval")
+    }
+
     /// The number at the end of the TP line that starts with `prefix`.
     pub fn tp_number(&self, prefix: &str) -> f64 {
         self.events
