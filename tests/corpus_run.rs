@@ -302,7 +302,7 @@ fn io_config(report: &CheckReport) -> IoConfig {
     IoConfig {
         defaults: true,
         signals,
-        stimuli: Vec::new(),
+        ..IoConfig::default()
     }
 }
 

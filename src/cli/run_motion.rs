@@ -67,6 +67,7 @@ pub fn setup(
     let map = map.clone();
     let locate = Box::new(move |span| super::run::location(span, &map));
     controller.motion = Box::new(RapidMotion::new(planner, Arc::clone(&recorder), locate));
+    controller.robot_type = Some(robot.name.clone());
     if options.events.is_some() {
         controller.events = Some(Vec::new());
     }

@@ -258,6 +258,8 @@ pub struct Controller {
     pub events: Option<Vec<ControllerEvent>>,
     /// The controller's file system and the files the program has open.
     pub files: files::Files,
+    /// The name of the robot model the motion port moves, if any (`GetSysInfo \RobotType`).
+    pub robot_type: Option<String>,
     /// The task's seat in the scheduler when the program has several tasks.
     seat: Option<Box<tasks::Seat>>,
 }
@@ -271,6 +273,7 @@ impl Controller {
             motion: Box::new(NoMotion),
             events: None,
             files: files::Files::default(),
+            robot_type: None,
             seat: None,
         }
     }

@@ -56,6 +56,17 @@ pub struct Signal {
     pub value: f64,
     /// Width of a group signal in bits (1 for digital signals).
     pub bits: u32,
+    /// The I/O unit the signal is on (an index into [`SignalTable::units`]), if the I/O file
+    /// puts it on one.
+    pub unit: Option<u32>,
+}
+
+/// An I/O unit (device) of the I/O file: its signals can be switched off with `IODisable`.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct IoUnit {
+    pub name: String,
+    /// Whether the unit is enabled (logical state); a disabled unit's signals cannot be used.
+    pub enabled: bool,
 }
 
 /// A scheduled value change.
@@ -67,8 +78,9 @@ pub struct Change {
 }
 
 /// The I/O file: `defaults` (keep the default signals, true unless set), `[[signal]]` tables with
-/// `name`, `type` (di, do, ai, ao, gi, go), optional `initial` and `bits` (groups, default 8), and
-/// `[[stimulus]]` tables with `t_s`, `signal` and `value`.
+/// `name`, `type` (di, do, ai, ao, gi, go), optional `initial` and `bits` (groups, default 8),
+/// `[[stimulus]]` tables with `t_s`, `signal` and `value`, and `[[unit]]` tables with the `name`
+/// of an I/O unit, its `signals` and whether it starts `enabled` (default true).
 #[derive(Debug, Clone, Default, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct IoConfig {
@@ -78,6 +90,19 @@ pub struct IoConfig {
     pub signals: Vec<SignalConfig>,
     #[serde(default, rename = "stimulus")]
     pub stimuli: Vec<StimulusConfig>,
+    #[serde(default, rename = "unit")]
+    pub units: Vec<UnitConfig>,
+}
+
+/// An I/O unit of the I/O file and the signals on it.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct UnitConfig {
+    pub name: String,
+    #[serde(default)]
+    pub signals: Vec<String>,
+    #[serde(default = "yes")]
+    pub enabled: bool,
 }
 
 fn yes() -> bool {
@@ -163,6 +188,7 @@ pub fn checker_pack(table: &SignalTable) -> String {
 #[derive(Debug, Clone, Default)]
 pub struct SignalTable {
     signals: Vec<Signal>,
+    units: Vec<IoUnit>,
     /// Pending changes, sorted by time (stable: equal times keep their order).
     pending: Vec<Change>,
     next: usize,
@@ -191,11 +217,41 @@ impl SignalTable {
                 kind: sc.kind,
                 value: sc.initial,
                 bits,
+                unit: None,
             };
             match table.find(&sc.name) {
                 // A signal in the file replaces a default signal of the same name.
                 Some(i) => table.signals[i as usize] = signal,
                 None => table.signals.push(signal),
+            }
+        }
+        for uc in &config.units {
+            if table.unit(&uc.name).is_some() {
+                return Err(ControllerError::IoConfig {
+                    message: format!("unit `{}` is defined twice", uc.name),
+                });
+            }
+            let index = table.units.len() as u32;
+            table.units.push(IoUnit {
+                name: uc.name.clone(),
+                enabled: uc.enabled,
+            });
+            for name in &uc.signals {
+                let Some(s) = table.find(name) else {
+                    return Err(ControllerError::IoConfig {
+                        message: format!("unit `{}`: unknown signal `{name}`", uc.name),
+                    });
+                };
+                let sig = &mut table.signals[s as usize];
+                if let Some(other) = sig.unit {
+                    return Err(ControllerError::IoConfig {
+                        message: format!(
+                            "signal `{name}` is on unit `{}` and on unit `{}`",
+                            table.units[other as usize].name, uc.name
+                        ),
+                    });
+                }
+                sig.unit = Some(index);
             }
         }
         let mut changes = Vec::new();
@@ -241,6 +297,37 @@ impl SignalTable {
 
     pub fn get(&self, index: u32) -> Option<&Signal> {
         self.signals.get(index as usize)
+    }
+
+    /// The I/O units of the I/O file, in its order.
+    pub fn units(&self) -> &[IoUnit] {
+        &self.units
+    }
+
+    /// Index of an I/O unit by name (case-insensitive).
+    pub fn unit(&self, name: &str) -> Option<u32> {
+        self.units
+            .iter()
+            .position(|u| u.name.eq_ignore_ascii_case(name))
+            .map(|i| i as u32)
+    }
+
+    /// Enables or disables an I/O unit (`IOEnable`, `IODisable`).
+    pub fn set_unit_enabled(&mut self, unit: u32, enabled: bool) {
+        if let Some(u) = self.units.get_mut(unit as usize) {
+            u.enabled = enabled;
+        }
+    }
+
+    /// The disabled unit a signal is on, if it is on one: the signal cannot be used then.
+    pub fn disabled_unit(&self, index: u32) -> Option<&IoUnit> {
+        let unit = self.get(index)?.unit?;
+        self.units.get(unit as usize).filter(|u| !u.enabled)
+    }
+
+    /// The name of a signal, as configured; empty for an index outside the table.
+    pub fn name(&self, index: u32) -> &str {
+        self.get(index).map_or("", |s| s.name.as_str())
     }
 
     pub fn set(&mut self, index: u32, value: f64) {

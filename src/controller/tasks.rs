@@ -159,6 +159,18 @@ pub enum TaskSelector<'a> {
     Number(i64),
 }
 
+/// One task of the program as a task asks about it (`GetTaskName`, `TaskIsExecuting`).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct TaskInfo {
+    pub name: String,
+    /// The task's number, counted from 1 in the order of the task plan.
+    pub number: usize,
+    /// Whether the task moves the robot.
+    pub motion: bool,
+    /// Whether the task still executes: it has not ended.
+    pub executing: bool,
+}
+
 /// One task as the scheduler is told about it.
 #[derive(Debug, Clone)]
 pub struct SeatSpec {
@@ -181,6 +193,7 @@ fn swap_world(a: &mut Controller, b: &mut Controller) {
     std::mem::swap(&mut a.motion, &mut b.motion);
     std::mem::swap(&mut a.events, &mut b.events);
     std::mem::swap(&mut a.files, &mut b.files);
+    std::mem::swap(&mut a.robot_type, &mut b.robot_type);
 }
 
 impl Scheduler {
@@ -350,6 +363,51 @@ impl Controller {
             TaskSelector::Number(k) => usize::try_from(k).ok()?.checked_sub(1)?,
         };
         Some((st.names.get(index)?.clone(), *st.motion.get(index)?))
+    }
+
+    /// A task of the program as [`Controller::find_task`] finds it, with its number (from 1)
+    /// and whether it still executes (has not ended). A program of one task has only the
+    /// motion task `own_name`, which executes.
+    pub fn task_info(&self, by: TaskSelector<'_>, own_name: &str) -> Option<TaskInfo> {
+        let Some(seat) = self.seat.as_deref() else {
+            let (name, motion) = self.find_task(by, own_name)?;
+            return Some(TaskInfo {
+                name,
+                number: 1,
+                motion,
+                executing: true,
+            });
+        };
+        let st = lock(&seat.sched.state);
+        let index = match by {
+            TaskSelector::Name(n) => st.names.iter().position(|x| x.eq_ignore_ascii_case(n))?,
+            TaskSelector::Number(k) => usize::try_from(k).ok()?.checked_sub(1)?,
+        };
+        Some(TaskInfo {
+            name: st.names.get(index)?.clone(),
+            number: index + 1,
+            motion: *st.motion.get(index)?,
+            // The task asking runs, whatever its status said before it got the baton.
+            executing: index == seat.index || st.status.get(index) != Some(&Status::Ended),
+        })
+    }
+
+    /// This task: its number and name, whether it moves the robot (see [`Controller::task_info`]).
+    pub fn own_task(&self, own_name: &str) -> TaskInfo {
+        match self.seat.as_deref() {
+            Some(seat) => TaskInfo {
+                name: seat.name.clone(),
+                number: seat.index + 1,
+                motion: seat.motion,
+                executing: true,
+            },
+            None => TaskInfo {
+                name: own_name.to_string(),
+                number: 1,
+                motion: true,
+                executing: true,
+            },
+        }
     }
 
     /// Why the last hand-over returned.

@@ -68,6 +68,10 @@ fn select(table: &BuiltinTable) -> Selection {
             _ if def.name.eq_ignore_ascii_case("triggdata") => {
                 Some(super::trigg::TRIGGDATA_DECL.to_string())
             }
+            // A mechanical unit is known by its name (`builtins_tasks.rs`).
+            _ if def.name.eq_ignore_ascii_case("mecunit") => {
+                Some(super::builtins_tasks::MECUNIT_DECL.to_string())
+            }
             _ => None,
         };
         match decl {
@@ -126,6 +130,16 @@ pub fn predefined_data(types: &TypeRegistry) -> Result<Vec<Predef>, String> {
                     d.name
                 )
             })?,
+            None if table.types.name(d.ty).eq_ignore_ascii_case("mecunit") => {
+                // The predefined units carry their names; ROB_ID is the task's own robot, which
+                // in rapidvc's task plans (one robot) is always ROB_1.
+                let unit = if d.name.eq_ignore_ascii_case("ROB_ID") {
+                    "ROB_1"
+                } else {
+                    d.name.as_str()
+                };
+                Value::Record(Box::new([Value::str(unit)]))
+            }
             None => types.default_value(ty),
         };
         out.push(Predef {

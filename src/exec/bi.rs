@@ -26,35 +26,17 @@ pub(crate) fn call(m: &mut Machine<'_, '_>, b: B, a: &[BArg]) -> R<Option<Value>
         B::AbsDnum => Some(Value::Dnum(m_num(m, a, 0)?.abs())),
         B::Round | B::Trunc => {
             let x = m_num(m, a, 0)?;
-            let dec = opt_num(m, a, 1)?.unwrap_or(0.0);
-            if dec.fract() != 0.0 || !(0.0..=15.0).contains(&dec) {
-                return Err(m.rerr(
-                    "ERR_ARGVALERR",
-                    format!("\\Dec must be an integer 0 to 15, got {dec}"),
-                ));
-            }
-            let s = 10f64.powi(dec as i32);
-            num(if b == B::Round {
-                (x * s).round() / s
-            } else {
-                (x * s).trunc() / s
-            })
+            let dec = opt_num(m, a, 1)?;
+            num(super::builtins_math::round_dec(m, x, dec, b == B::Trunc)?)
         }
         B::Sqrt => {
             let x = m_num(m, a, 0)?;
-            if x < 0.0 {
-                return Err(m.rerr("ERR_ARGVALERR", format!("Sqrt of the negative number {x}")));
-            }
-            num(x.sqrt())
+            num(super::builtins_math::sqrt(m, x, "Sqrt")?)
         }
         B::Exp => num(m_num(m, a, 0)?.exp()),
         B::Pow => {
             let (x, y) = (m_num(m, a, 0)?, m_num(m, a, 1)?);
-            let r = x.powf(y);
-            if !r.is_finite() {
-                return Err(m.rerr("ERR_ARGVALERR", format!("Pow({x}, {y}) has no real value")));
-            }
-            num(r)
+            num(super::builtins_math::pow(m, x, y, "Pow")?)
         }
         B::Sin => num(m_num(m, a, 0)?.to_radians().sin()),
         B::Cos => num(m_num(m, a, 0)?.to_radians().cos()),
@@ -558,22 +540,8 @@ pub(crate) fn call(m: &mut Machine<'_, '_>, b: B, a: &[BArg]) -> R<Option<Value>
                     // Another task may still set it.
                     (None, None) if m.ctl.has_tasks() => m.wait_with(|c| c.wait_for_others())?,
                     (None, None) => {
-                        let name = m
-                            .ctl
-                            .signals
-                            .get(s)
-                            .map(|x| x.name.clone())
-                            .unwrap_or_default();
-                        let message = format!(
-                            "{:?} {name} = {want} waits forever: no stimulus or scheduled change sets it (virtual time {:.3} s)",
-                            b,
-                            m.ctl.clock.now_s()
-                        );
-                        return Err(m.fatal(|location, stack| ExecError::Deadlock {
-                            message,
-                            location,
-                            stack,
-                        }));
+                        let what = format!("{b:?}");
+                        return Err(super::builtins_signals::waits_forever(m, &what, s, "=", want));
                     }
                 }
             }
@@ -615,15 +583,10 @@ pub(crate) fn call(m: &mut Machine<'_, '_>, b: B, a: &[BArg]) -> R<Option<Value>
                 {
                     idle += 1;
                     if idle > MAX_IDLE_POLLS {
-                        let message = format!(
+                        return Err(m.deadlock(format_args!(
                             "WaitUntil waited {:.0} s of virtual time with no pending signal change; it would wait forever",
                             (now - start) as f64 / NS_PER_S as f64
-                        );
-                        return Err(m.fatal(|location, stack| ExecError::Deadlock {
-                            message,
-                            location,
-                            stack,
-                        }));
+                        )));
                     }
                 }
                 let mut next = now + s_to_ns(poll);
@@ -704,6 +667,8 @@ pub(crate) fn call(m: &mut Machine<'_, '_>, b: B, a: &[BArg]) -> R<Option<Value>
         B::RawBytes(r) => return super::builtins_rawbytes::call(m, r, a),
         B::Files(f) => return super::builtins_files::call(m, f, a),
         B::Tg(t) => return super::trigg::call(m, t, a),
+        B::Math(f) => return super::builtins_math::call(m, f, a),
+        B::Task(t) => return super::builtins_tasks::call(m, t, a),
     })
 }
 
@@ -754,7 +719,7 @@ pub(super) fn m_num(m: &mut Machine<'_, '_>, a: &[BArg], i: usize) -> R<f64> {
     }
 }
 
-fn opt_num(m: &mut Machine<'_, '_>, a: &[BArg], i: usize) -> R<Option<f64>> {
+pub(super) fn opt_num(m: &mut Machine<'_, '_>, a: &[BArg], i: usize) -> R<Option<f64>> {
     match a.get(i).and_then(|x| m.arg_ex(x)) {
         Some(e) => Ok(Some(m.eval_f64(e)?)),
         None => Ok(None),
@@ -842,6 +807,11 @@ pub(super) fn signal(
             let msg = format!("signal {} is a {} signal", s.name, s.kind.as_str());
             Err(m.rerr("ERR_ARGVALERR", msg))
         }
+        // A signal on a unit that IODisable switched off: no contact with the unit.
+        Some(s) if let Some(u) = m.ctl.signals.disabled_unit(idx) => {
+            let msg = format!("signal {} is on the disabled I/O unit {}", s.name, u.name);
+            Err(m.rerr("ERR_NORUNUNIT", msg))
+        }
         Some(_) => Ok(idx),
     }
 }
@@ -915,14 +885,9 @@ fn tp_read(m: &mut Machine<'_, '_>, b: B, a: &[BArg]) -> R<Option<Value>> {
     let text_answer = match answer {
         Answer::NoAnswer => {
             let Some(mt) = max else {
-                let message = format!(
+                return Err(m.deadlock(format_args!(
                     "{what} has no \\MaxTime, so an operator who does not answer blocks it forever"
-                );
-                return Err(m.fatal(|location, stack| ExecError::Deadlock {
-                    message,
-                    location,
-                    stack,
-                }));
+                )));
             };
             let until = m.ctl.clock.now_ns() + s_to_ns(mt);
             m.wait_to(until)?;
@@ -1072,7 +1037,7 @@ pub(super) fn motion_failure(m: &Machine<'_, '_>, failure: MotionFailure) -> Unw
 }
 
 /// The name a program of one task has for its task, the first motion task of a controller.
-const ONE_TASK_NAME: &str = "T_ROB1";
+pub(super) const ONE_TASK_NAME: &str = "T_ROB1";
 
 /// `CRobT`/`CJointT` `\TaskName`/`\TaskRef`: the named task must exist and move the robot, whose
 /// position is then read (from any task). Decision: `\TaskRef` counts the program's tasks from

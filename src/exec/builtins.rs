@@ -121,6 +121,10 @@ pub enum B {
     Files(super::builtins_files::Fl),
     /// A trigger-point definition (`trigg.rs`).
     Tg(super::trigg::Tg),
+    /// Vector geometry, mirroring and `dnum` arithmetic (`builtins_math.rs`).
+    Math(super::builtins_math::Mt),
+    /// Tasks, mechanical units, the system and the running routine (`builtins_tasks.rs`).
+    Task(super::builtins_tasks::Tk),
 }
 
 const TABLE: &[(B, &str)] = &[
@@ -530,6 +534,12 @@ pub fn signatures() -> &'static [BuiltinSig] {
         let files = super::builtins_files::TABLE
             .iter()
             .map(|(f, sig)| (B::Files(*f), *sig));
+        let math = super::builtins_math::TABLE
+            .iter()
+            .map(|(f, sig)| (B::Math(*f), *sig));
+        let task = super::builtins_tasks::TABLE
+            .iter()
+            .map(|(t, sig)| (B::Task(*t), *sig));
         TABLE
             .iter()
             .copied()
@@ -542,6 +552,8 @@ pub fn signatures() -> &'static [BuiltinSig] {
             .chain(frames)
             .chain(raw)
             .chain(files)
+            .chain(math)
+            .chain(task)
             .filter_map(|(id, text)| parse_sig(id, text))
             .collect()
     })
@@ -568,7 +580,9 @@ mod tests {
             + super::super::builtins_errors::TABLE.len()
             + super::super::builtins_frames::TABLE.len()
             + super::super::builtins_rawbytes::TABLE.len()
-            + super::super::builtins_files::TABLE.len();
+            + super::super::builtins_files::TABLE.len()
+            + super::super::builtins_math::TABLE.len()
+            + super::super::builtins_tasks::TABLE.len();
         assert_eq!(signatures().len(), TABLE.len() + extra);
         let tp = lookup("tpwrite").unwrap();
         assert_eq!(tp.params.len(), 6);

@@ -140,8 +140,9 @@ pub(crate) fn call(m: &mut Machine<'_, '_>, d: D, a: &[BArg]) -> R<Option<Value>
                 if quiet {
                     idle += 1;
                     if idle > MAX_IDLE_POLLS {
-                        let message = "WaitTestAndSet: the object stays TRUE and no task or TRAP can reset it; it would wait forever".to_string();
-                        return Err(m.stop_with(message));
+                        return Err(m.deadlock(
+                            "WaitTestAndSet: the object stays TRUE and no task or TRAP can reset it; it would wait forever",
+                        ));
                     }
                 }
                 let next = m.ctl.clock.now_ns() + s_to_ns(0.1);

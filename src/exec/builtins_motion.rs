@@ -28,6 +28,7 @@ pub(crate) fn unsupported_reason(name: &str) -> Option<&'static str> {
     UNSUPPORTED
         .iter()
         .chain(super::builtins_files::UNSUPPORTED)
+        .chain(super::builtins_system::UNSUPPORTED)
         .find(|(n, _)| n.eq_ignore_ascii_case(name))
         .map(|(_, why)| *why)
 }

@@ -14,8 +14,8 @@
 //! - `IPers` reacts to every change of the persistent's value, by this task or another one,
 //!   seen at the next statement boundary; writing the value it already has is no change.
 
-use super::bi::{m_num, place, signal};
-use super::interp::{Machine, R};
+use super::bi::{m_num, m_str, place, signal};
+use super::interp::{Machine, R, Unwinding};
 use super::interrupts::Source;
 use super::ir::BArg;
 use super::value::Value;
@@ -33,6 +33,10 @@ pub enum G {
     ISignalGI,
     ISignalGO,
     IPers,
+    InvertDO,
+    IODisable,
+    IOEnable,
+    IOUnitState,
 }
 
 /// The signatures, in the form of `builtins::TABLE`.
@@ -73,7 +77,22 @@ pub const TABLE: &[(G, &str)] = &[
         G::IPers,
         "PROC IPers(\\switch Single, INOUT anytype Name, intnum Interrupt)",
     ),
+    (G::InvertDO, "PROC InvertDO(signaldo Signal)"),
+    (G::IODisable, "PROC IODisable(string UnitName, num MaxTime)"),
+    (G::IOEnable, "PROC IOEnable(string UnitName, num MaxTime)"),
+    (
+        G::IOUnitState,
+        "iounit_state IOUnitState(string UnitName, \\switch Phys | \\switch Logic)",
+    ),
 ];
+
+/// The iounit_state values (`base.toml`): without a switch, with `\Phys` and with `\Logic`.
+const IOUNIT_RUNNING: f32 = 1.0;
+const IOUNIT_DISABLE: f32 = 3.0;
+const IOUNIT_PHYS_STATE_DEACTIVATED: f32 = 0.0;
+const IOUNIT_PHYS_STATE_RUNNING: f32 = 1.0;
+const IOUNIT_LOG_STATE_DISABLED: f32 = 0.0;
+const IOUNIT_LOG_STATE_ENABLED: f32 = 1.0;
 
 /// How a wait compares the signal with its value.
 #[derive(Clone, Copy)]
@@ -110,6 +129,49 @@ fn given(m: &Machine<'_, '_>, a: &[BArg], i: usize) -> bool {
 
 pub(crate) fn call(m: &mut Machine<'_, '_>, g: G, a: &[BArg]) -> R<Option<Value>> {
     match g {
+        // InvertDO: the digital output takes the inverted value.
+        G::InvertDO => {
+            let s = signal(m, a, 0, &[SignalKind::Do])?;
+            let v = m.ctl.signals.get(s).map_or(0.0, |x| x.value);
+            m.ctl.set_signal(s, if v == 0.0 { 1.0 } else { 0.0 });
+            Ok(None)
+        }
+        // IODisable/IOEnable: switch an I/O unit of the I/O file off or on, waiting at most
+        // MaxTime seconds. Decision: the virtual unit answers at once, so the instruction takes
+        // no virtual time and ERR_IODISABLE (the time-out) cannot happen; a negative MaxTime is
+        // ERR_ARGVALERR. An unknown unit is ERR_NAME_INVALID.
+        G::IODisable | G::IOEnable => {
+            let unit = io_unit(m, a, g)?;
+            let max = m_num(m, a, 1)?;
+            if max < 0.0 {
+                return Err(m.rerr(
+                    "ERR_ARGVALERR",
+                    format!("{g:?}: MaxTime must not be negative, got {max}"),
+                ));
+            }
+            m.ctl.signals.set_unit_enabled(unit, g == G::IOEnable);
+            Ok(None)
+        }
+        // IOUnitState: the state of a unit; `\Phys` its physical state (running, or deactivated
+        // when disabled), `\Logic` its logical state (enabled or disabled).
+        G::IOUnitState => {
+            let unit = io_unit(m, a, g)?;
+            let enabled = m
+                .ctl
+                .signals
+                .units()
+                .get(unit as usize)
+                .is_some_and(|u| u.enabled);
+            let state = match (given(m, a, 1), given(m, a, 2), enabled) {
+                (true, _, true) => IOUNIT_PHYS_STATE_RUNNING,
+                (true, _, false) => IOUNIT_PHYS_STATE_DEACTIVATED,
+                (_, true, true) => IOUNIT_LOG_STATE_ENABLED,
+                (_, true, false) => IOUNIT_LOG_STATE_DISABLED,
+                (_, _, true) => IOUNIT_RUNNING,
+                (_, _, false) => IOUNIT_DISABLE,
+            };
+            Ok(Some(Value::Num(state)))
+        }
         // WaitAI/WaitAO: `Signal [\LT]|[\GT] Value [\MaxTime] [\ValueAtTimeout]`.
         G::WaitAI | G::WaitAO => {
             let kind = if g == G::WaitAI {
@@ -308,19 +370,36 @@ fn wait(
             // Another task may still set it.
             None if m.ctl.has_tasks() => m.wait_with(|c| c.wait_for_others())?,
             None => {
-                let name = m
-                    .ctl
-                    .signals
-                    .get(s)
-                    .map(|x| x.name.clone())
-                    .unwrap_or_default();
-                let message = format!(
-                    "{g:?} {name} {} {want} waits forever: no stimulus or scheduled change gets it there (virtual time {:.3} s)",
-                    rel.text(),
-                    m.ctl.clock.now_s()
-                );
-                return Err(m.stop_with(message));
+                let what = format!("{g:?}");
+                return Err(waits_forever(m, &what, s, rel.text(), want));
             }
         }
     }
+}
+
+/// The I/O unit named by argument 0; ERR_NAME_INVALID if the I/O file has none of that name.
+fn io_unit(m: &mut Machine<'_, '_>, a: &[BArg], g: G) -> R<u32> {
+    let name = m_str(m, a, 0)?;
+    match m.ctl.signals.unit(&name) {
+        Some(u) => Ok(u),
+        None => Err(m.rerr(
+            "ERR_NAME_INVALID",
+            format!("{g:?}: the I/O configuration has no unit `{name}`"),
+        )),
+    }
+}
+
+/// The deadlock of a signal wait (`WaitDI`, `WaitAI`, ...) that nothing can end: `what` names
+/// the instruction, `rel` the relation the signal `s` waits to reach with `want`.
+pub(super) fn waits_forever(
+    m: &Machine<'_, '_>,
+    what: &str,
+    s: u32,
+    rel: &str,
+    want: f64,
+) -> Unwinding {
+    let name = m.ctl.signals.name(s);
+    m.deadlock(format_args!(
+        "{what} {name} {rel} {want} waits forever: no stimulus or scheduled change gets it there"
+    ))
 }

@@ -33,6 +33,23 @@ pub const TABLE: &[(S, &str)] = &[
     (S::ValidIO, "bool ValidIO(anytype Signal)"),
 ];
 
+/// Built-ins that read the robot's dynamics or drives, and why rapidvc refuses them (the E1006
+/// at load): its robot models are kinematic, so any number would be made up.
+pub(crate) const UNSUPPORTED: &[(&str, &str)] = &[
+    (
+        "GetMotorTorque",
+        "the robot model has no dynamics (no masses, inertias, friction or motor data), so there is no motor torque to read",
+    ),
+    (
+        "GetJointData",
+        "the robot model has no dynamics (no masses, inertias, friction or motor data), so there is no joint torque to read",
+    ),
+    (
+        "ReadMotor",
+        "the robot model has no motor or gear data, so there is no motor angle to read",
+    ),
+];
+
 /// The symnum `OP_AUTO` (`base.toml`): the operating mode of the virtual controller.
 const OP_AUTO: f32 = 1.0;
 
@@ -89,11 +106,13 @@ pub(crate) fn call(m: &mut Machine<'_, '_>, s: S, a: &[BArg]) -> R<Option<Value>
         S::Break => return Err(m.raise(Unwind::Stop)),
         // OpMode: the virtual controller runs programs unattended, in automatic mode.
         S::OpMode => Some(Value::Num(OP_AUTO)),
-        // ValidIO: TRUE when the signal is connected to a configured signal whose unit runs;
-        // every configured signal of rapidvc is always available.
+        // ValidIO: TRUE when the signal is connected to a configured signal whose unit runs (a
+        // signal on no unit of the I/O file always runs).
         S::ValidIO => {
             let valid = match arg(m, a, 0)? {
-                Some(Value::Signal(i)) => m.ctl.signals.get(i).is_some(),
+                Some(Value::Signal(i)) => {
+                    m.ctl.signals.get(i).is_some() && m.ctl.signals.disabled_unit(i).is_none()
+                }
                 _ => false,
             };
             Some(Value::Bool(valid))

@@ -508,11 +508,10 @@ fn unanswered(
                 m.wait_with(|c| c.wait_for_others())?
             }
             None => {
-                let message = format!(
+                return Err(m.deadlock(format_args!(
                     "{} gets no answer and has no \\MaxTime or break signal that can end it",
                     request.describe()
-                );
-                return Err(m.stop_with(message));
+                )));
             }
         }
     }

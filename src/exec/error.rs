@@ -167,9 +167,18 @@ pub enum ExecError {
         location: Span,
         stack: Vec<StackEntry>,
     },
-    /// A wait that no scheduled change can ever end.
-    #[error("{message}")]
+    /// A wait that nothing can ever end: no stimulus, scheduled change, interrupt or other task
+    /// is left to end it.
+    #[error("deadlock: {message}")]
     Deadlock {
+        message: String,
+        location: Span,
+        stack: Vec<StackEntry>,
+    },
+    /// The task cannot go on: a bad pendant answer, an unsupported form of a built-in, or an
+    /// internal error of the interpreter.
+    #[error("{message}")]
+    Halted {
         message: String,
         location: Span,
         stack: Vec<StackEntry>,
@@ -191,7 +200,8 @@ impl ExecError {
             | ExecError::StackOverflow { location, .. }
             | ExecError::Motion { location, .. }
             | ExecError::Pendant { location, .. }
-            | ExecError::Deadlock { location, .. } => Some(*location),
+            | ExecError::Deadlock { location, .. }
+            | ExecError::Halted { location, .. } => Some(*location),
             ExecError::NoEntry { .. } | ExecError::Native { .. } => None,
         }
     }
@@ -204,7 +214,8 @@ impl ExecError {
             | ExecError::StackOverflow { stack, .. }
             | ExecError::Motion { stack, .. }
             | ExecError::Pendant { stack, .. }
-            | ExecError::Deadlock { stack, .. } => stack,
+            | ExecError::Deadlock { stack, .. }
+            | ExecError::Halted { stack, .. } => stack,
             ExecError::NoEntry { .. } | ExecError::Native { .. } => &[],
         }
     }

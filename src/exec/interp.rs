@@ -26,6 +26,12 @@ use crate::rapid::ast::Span;
 /// "No Of Retry"); one more RETRY raises ERR_EXCRTYMAX in the caller.
 pub const MAX_RETRIES: u32 = 4;
 
+/// The `event_type` values of the event routines the interpreter runs (`base.toml`).
+const EVENT_NONE: u8 = 0;
+const EVENT_POWERON: u8 = 1;
+const EVENT_START: u8 = 2;
+const EVENT_STOP: u8 = 3;
+
 /// Deepest nesting of field and element selections a reference can hold.
 const MAX_PATH: usize = 7;
 
@@ -172,6 +178,8 @@ pub struct Machine<'p, 'c> {
     pub(crate) ints: super::interrupts::Interrupts,
     /// The frame depth whose UNDO handler runs now (0: none); its ERROR handler takes no errors.
     pub(crate) undo_depth: usize,
+    /// The event routine that runs now, as an `event_type` value (0: EVENT_NONE).
+    pub(crate) event: u8,
 }
 
 impl<'p, 'c> Machine<'p, 'c> {
@@ -207,6 +215,7 @@ impl<'p, 'c> Machine<'p, 'c> {
             handling: Vec::new(),
             ints: Default::default(),
             undo_depth: 0,
+            event: 0,
         }
     }
 
@@ -260,11 +269,14 @@ impl<'p, 'c> Machine<'p, 'c> {
                 })?;
             }
             if let Some(p) = power_on {
+                self.event = EVENT_POWERON;
                 self.call_bound(p, &[], Span::default())?;
             }
             if let Some(s) = start {
+                self.event = EVENT_START;
                 self.call_bound(s, &[], Span::default())?;
             }
+            self.event = EVENT_NONE;
             self.call_bound(rid, &[], Span::default())?;
             if cyclic {
                 loop {
@@ -277,10 +289,12 @@ impl<'p, 'c> Machine<'p, 'c> {
             return Ok(End::Normal);
         }
         let mut unwind = self.take_unwind();
-        if let (Unwind::Stop, Some(s), Resume::Run) = (&unwind, stop, self.ctl.resume())
-            && self.call_bound(s, &[], Span::default()).is_err()
-        {
-            unwind = self.take_unwind();
+        if let (Unwind::Stop, Some(s), Resume::Run) = (&unwind, stop, self.ctl.resume()) {
+            self.event = EVENT_STOP;
+            if self.call_bound(s, &[], Span::default()).is_err() {
+                unwind = self.take_unwind();
+            }
+            self.event = EVENT_NONE;
         }
         match unwind {
             Unwind::Exit => Ok(End::Exit),
@@ -307,7 +321,7 @@ impl<'p, 'c> Machine<'p, 'c> {
     pub(crate) fn take_unwind(&mut self) -> Unwind {
         match self.pending.take() {
             Some(u) => u,
-            None => Unwind::Fatal(Box::new(ExecError::Deadlock {
+            None => Unwind::Fatal(Box::new(ExecError::Halted {
                 message: "internal error: an error without a cause".into(),
                 location: self.cur_span,
                 stack: self.stack(),
@@ -360,17 +374,9 @@ impl<'p, 'c> Machine<'p, 'c> {
         match self.ctl.resume() {
             Resume::Run => Ok(()),
             Resume::Stop => Err(self.raise(Unwind::Stop)),
-            Resume::Deadlock => {
-                let message = format!(
-                    "every task waits for another one to change a signal or PERS data (virtual time {:.3} s)",
-                    self.ctl.clock.now_s()
-                );
-                Err(self.fatal(|location, stack| ExecError::Deadlock {
-                    message,
-                    location,
-                    stack,
-                }))
-            }
+            Resume::Deadlock => Err(
+                self.deadlock("every task waits for another one to change a signal or PERS data")
+            ),
         }
     }
 
@@ -419,14 +425,34 @@ impl<'p, 'c> Machine<'p, 'c> {
         })))
     }
 
-    /// Stops the task with `message` at the current statement (a wait nothing can end, a bad
-    /// pendant answer, an unsupported form of a built-in).
-    pub(crate) fn stop_with(&self, message: String) -> Unwinding {
+    /// Ends the task at the current statement because it waits for something nothing can ever
+    /// bring: no stimulus, scheduled change, interrupt or other task is left to end the wait.
+    /// `what` says what waits and for what; the virtual time is added here, so every wait reads
+    /// the same.
+    pub(crate) fn deadlock(&self, what: impl std::fmt::Display) -> Unwinding {
+        let message = format!("{what} (virtual time {:.3} s)", self.ctl.clock.now_s());
         self.fatal(|location, stack| ExecError::Deadlock {
             message,
             location,
             stack,
         })
+    }
+
+    /// Stops the task with `message` at the current statement when it cannot go on: a bad
+    /// pendant answer or an unsupported form of a built-in. A wait that nothing can end is
+    /// [`Machine::deadlock`] instead.
+    pub(crate) fn stop_with(&self, message: String) -> Unwinding {
+        self.fatal(|location, stack| ExecError::Halted {
+            message,
+            location,
+            stack,
+        })
+    }
+
+    /// Stops the task on a bug of the interpreter itself, which a checked program should never
+    /// reach.
+    pub(crate) fn internal(&self, what: &str) -> Unwinding {
+        self.stop_with(format!("internal error: {what}"))
     }
 
     pub(crate) fn fatal(&self, make: impl FnOnce(Span, Vec<StackEntry>) -> ExecError) -> Unwinding {
@@ -563,11 +589,7 @@ impl<'p, 'c> Machine<'p, 'c> {
                     Err(msg) => Err(self.rerr("ERR_OUTOFBND", msg)),
                 }
             }
-            _ => Err(self.fatal(|location, stack| ExecError::Deadlock {
-                message: "internal error: expression is not a variable".into(),
-                location,
-                stack,
-            })),
+            _ => Err(self.internal("expression is not a variable")),
         }
     }
 
@@ -1022,12 +1044,7 @@ impl<'p, 'c> Machine<'p, 'c> {
     }
 
     pub(crate) fn type_bug(&self, want: &str, got: &Value) -> Unwinding {
-        let msg = format!("internal type error: expected {want}, found {got:?}");
-        self.fatal(|location, stack| ExecError::Deadlock {
-            message: msg,
-            location,
-            stack,
-        })
+        self.internal(&format!("type error: expected {want}, found {got:?}"))
     }
 
     pub(crate) fn eval(&mut self, ex: &Ex) -> R<Value> {
@@ -1386,6 +1403,44 @@ impl<'p, 'c> Machine<'p, 'c> {
         self.handling().is_some_and(|h| h.active)
     }
 
+    /// A run-time error with an ERR_* name that an ERROR handler takes is logged by the controller
+    /// as a warning of the program (the warning `SkipWarn` keeps out of the event log), which an
+    /// `IError` interrupt sees. Decision: the message is in the domain PROGRAM_ERR (4) with the
+    /// type TYPE_WARN (2); its number is the ERRNO value, its title the ERR_* name and its first
+    /// string the error's message. Errors of the program's own numbers (RAISE 1-90, BookErrNo)
+    /// are not logged; ErrRaise logs its own message (`builtins_errors.rs`).
+    fn handled_error_event(&mut self, e: &RErr) {
+        if !self.ints.has_error_interrupts() {
+            return;
+        }
+        let Some(name) = super::error::errno_name(e.errno) else {
+            return;
+        };
+        self.error_event(super::interrupts::ErrEvent {
+            domain: 4,
+            id: e.errno,
+            etype: 2,
+            title: name.to_string(),
+            strs: vec![e.message.clone()],
+        });
+    }
+
+    /// Whether the current routine's ERROR handler runs now (`ExecHandler`).
+    pub(crate) fn in_error_handler(&mut self) -> bool {
+        self.in_handler()
+    }
+
+    /// Whether the current routine's UNDO handler runs now (`ExecHandler`).
+    pub(crate) fn in_undo_handler(&self) -> bool {
+        self.undo_depth != 0 && self.undo_depth == self.frames.len()
+    }
+
+    /// How many more RETRY the error handler may make before ERR_EXCRTYMAX
+    /// (`RemainingRetries`).
+    pub(crate) fn remaining_retries(&self) -> u32 {
+        MAX_RETRIES.saturating_sub(self.retries)
+    }
+
     /// Offers a fresh error to the current routine's ERROR handler.
     fn handle_error(&mut self, e: Box<RErr>) -> R<Flow> {
         let prog = self.prog;
@@ -1410,6 +1465,7 @@ impl<'p, 'c> Machine<'p, 'c> {
             }
         }
         self.mem[prog.errno_slot as usize] = Value::Num(e.errno as f32);
+        self.handled_error_event(&e);
         let saved_span = self.cur_span;
         match self.handling() {
             Some(h) => {
@@ -1548,11 +1604,7 @@ impl<'p, 'c> Machine<'p, 'c> {
                     }
                 }
             }
-            _ => Err(self.fatal(|location, stack| ExecError::Deadlock {
-                message: "internal error: a compound statement reached the tree walker".into(),
-                location,
-                stack,
-            })),
+            _ => Err(self.internal("a compound statement reached the tree walker")),
         }
     }
 

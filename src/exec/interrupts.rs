@@ -224,6 +224,14 @@ impl Interrupts {
         Ok(())
     }
 
+    /// Whether any interrupt waits for event-log messages (`IError`).
+    pub fn has_error_interrupts(&self) -> bool {
+        self.table
+            .iter()
+            .flatten()
+            .any(|e| matches!(e.source, Source::Error { .. }))
+    }
+
     /// An event-log message: queues the events of the `IError` interrupts it matches.
     pub fn error_event(&mut self, ev: ErrEvent) {
         let index = self.errors.len();

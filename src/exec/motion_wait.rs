@@ -12,7 +12,6 @@
 //! waits for a TRAP to say `StartMove`; when nothing could ever do so the task ends with a
 //! deadlock error naming the stopped motion.
 
-use super::error::ExecError;
 use super::interp::{Machine, R};
 use crate::controller::{MotionWait, WaitStatus};
 
@@ -45,15 +44,9 @@ fn wait_on(m: &mut Machine<'_, '_>, wait: &MotionWait) -> R<()> {
                 Some(t) => m.wait_to(t.max(now))?,
                 None if m.ctl.has_tasks() => m.wait_with(|c| c.wait_for_others())?,
                 None => {
-                    let message = format!(
-                        "the program waits for the robot, which StopMove holds, and no interrupt can come to say StartMove (virtual time {:.3} s)",
-                        m.ctl.clock.now_s()
-                    );
-                    return Err(m.fatal(|location, stack| ExecError::Deadlock {
-                        message,
-                        location,
-                        stack,
-                    }));
+                    return Err(m.deadlock(
+                        "the program waits for the robot, which StopMove holds, and no interrupt can come to say StartMove",
+                    ));
                 }
             },
         }

@@ -2,7 +2,7 @@
 //! layer (m, radians, unit quaternions). Results come back in canonical quaternion sign
 //! (q1 ≥ 0); the controller may print the other sign of the same rotation.
 
-use nalgebra::{UnitQuaternion, Vector3};
+use nalgebra::{Matrix3, UnitQuaternion, Vector3};
 
 use crate::kinematics::pose::Pose;
 use crate::kinematics::rotation;
@@ -78,4 +78,32 @@ pub fn quat_mul(a: [f64; 4], b: [f64; 4]) -> [f64; 4] {
 pub fn normalise(q: [f64; 4]) -> Option<[f64; 4]> {
     let n = q.iter().map(|x| x * x).sum::<f64>().sqrt();
     (n > 1e-9 && n.is_finite()).then(|| q.map(|x| x / n))
+}
+
+/// `MirPos`: the pose `point` (in the frame `wobj`, both in the world) mirrored in the xy-plane
+/// of the frame `plane`, back in `wobj`. The mirror turns a right-handed tool frame left-handed,
+/// so one axis is turned back: y (the x and z axes are mirrored), or x with `mir_y` (the y and
+/// z axes are mirrored).
+pub fn mirror(
+    plane: PoseNums,
+    wobj: PoseNums,
+    point: PoseNums,
+    mir_y: bool,
+) -> Option<PoseNums> {
+    let plane = to_pose(plane)?;
+    let wobj = to_pose(wobj)?;
+    let world = wobj.compose(&to_pose(point)?);
+    let rf = plane.rotation_matrix();
+    let reflect = rf * Matrix3::from_diagonal(&Vector3::new(1.0, 1.0, -1.0)) * rf.transpose();
+    let origin = plane.transform_point(&Vector3::zeros());
+    let p = world.transform_point(&Vector3::zeros());
+    let p = origin + reflect * (p - origin);
+    let keep = if mir_y {
+        Vector3::new(-1.0, 1.0, 1.0)
+    } else {
+        Vector3::new(1.0, -1.0, 1.0)
+    };
+    let r = reflect * world.rotation_matrix() * Matrix3::from_diagonal(&keep);
+    let mirrored = Pose::from_matrix_parts(&r, p);
+    Some(from_pose(&wobj.inverse().compose(&mirrored)))
 }
