@@ -541,7 +541,9 @@ pub(crate) fn call(m: &mut Machine<'_, '_>, b: B, a: &[BArg]) -> R<Option<Value>
                     (None, None) if m.ctl.has_tasks() => m.wait_with(|c| c.wait_for_others())?,
                     (None, None) => {
                         let what = format!("{b:?}");
-                        return Err(super::builtins_signals::waits_forever(m, &what, s, "=", want));
+                        return Err(super::builtins_signals::waits_forever(
+                            m, &what, s, "=", want,
+                        ));
                     }
                 }
             }

@@ -80,12 +80,16 @@ pub(crate) fn call(m: &mut Machine<'_, '_>, f: Mt, a: &[BArg]) -> R<Option<Value
         Mt::ASinDnum | Mt::ACosDnum => {
             let x = m_num(m, a, 0)?;
             if !(-1.0..=1.0).contains(&x) {
-                return Err(m.rerr(
-                    "ERR_ARGVALERR",
-                    format!("{f:?} of {x} is outside -1 to 1"),
-                ));
+                return Err(m.rerr("ERR_ARGVALERR", format!("{f:?} of {x} is outside -1 to 1")));
             }
-            dnum(if f == Mt::ASinDnum { x.asin() } else { x.acos() }.to_degrees())
+            dnum(
+                if f == Mt::ASinDnum {
+                    x.asin()
+                } else {
+                    x.acos()
+                }
+                .to_degrees(),
+            )
         }
         Mt::ATanDnum => dnum(m_num(m, a, 0)?.atan().to_degrees()),
         Mt::ATan2Dnum => dnum(m_num(m, a, 0)?.atan2(m_num(m, a, 1)?).to_degrees()),
@@ -160,7 +164,10 @@ pub(super) fn round_dec(m: &Machine<'_, '_>, x: f64, dec: Option<f64>, trunc: bo
 fn wobj_frame(m: &Machine<'_, '_>, w: &Value) -> R<rp::PoseNums> {
     let part = |i: usize| {
         let p = w.child(i)?;
-        Some((p.child(0)?.num_fields::<3>()?, p.child(1)?.num_fields::<4>()?))
+        Some((
+            p.child(0)?.num_fields::<3>()?,
+            p.child(1)?.num_fields::<4>()?,
+        ))
     };
     let (Some(u), Some(o)) = (part(3), part(4)) else {
         return Err(m.type_bug("wobjdata", w));
@@ -193,7 +200,7 @@ fn mir_pos(m: &mut Machine<'_, '_>, a: &[BArg]) -> R<Value> {
         Some(w) => wobj_frame(m, &w)?,
         None => ([0.0; 3], [1.0, 0.0, 0.0, 0.0]),
     };
-    let mir_y = matches!(arg(m, a, 3)?, Some(_));
+    let mir_y = a.get(3).is_some_and(|x| m.arg_given(x));
     let Some((t, q)) = rp::mirror(plane, wobj, (t, q), mir_y) else {
         return Err(m.rerr(
             "ERR_ARGVALERR",

@@ -40,8 +40,14 @@ pub const TABLE: &[(Tk, &str)] = &[
     (Tk::TaskRunRob, "bool TaskRunRob()"),
     (Tk::TaskIsActive, "bool TaskIsActive(string TaskName)"),
     (Tk::TaskIsExecuting, "bool TaskIsExecuting(string TaskName)"),
-    (Tk::GetMecUnitName, "string GetMecUnitName(mecunit MechUnit)"),
-    (Tk::IsMechUnitActive, "bool IsMechUnitActive(mecunit MechUnit)"),
+    (
+        Tk::GetMecUnitName,
+        "string GetMecUnitName(mecunit MechUnit)",
+    ),
+    (
+        Tk::IsMechUnitActive,
+        "bool IsMechUnitActive(mecunit MechUnit)",
+    ),
     (
         Tk::GetSysInfo,
         "string GetSysInfo(\\switch SerialNo | \\switch SWVersion | \\switch RobotType | \\switch CtrlId | \\switch LanIp | \\switch CtrlLang | \\switch SystemName)",

@@ -374,9 +374,10 @@ impl<'p, 'c> Machine<'p, 'c> {
         match self.ctl.resume() {
             Resume::Run => Ok(()),
             Resume::Stop => Err(self.raise(Unwind::Stop)),
-            Resume::Deadlock => Err(
-                self.deadlock("every task waits for another one to change a signal or PERS data")
-            ),
+            Resume::Deadlock => {
+                Err(self
+                    .deadlock("every task waits for another one to change a signal or PERS data"))
+            }
         }
     }
 

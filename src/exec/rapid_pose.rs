@@ -84,12 +84,7 @@ pub fn normalise(q: [f64; 4]) -> Option<[f64; 4]> {
 /// of the frame `plane`, back in `wobj`. The mirror turns a right-handed tool frame left-handed,
 /// so one axis is turned back: y (the x and z axes are mirrored), or x with `mir_y` (the y and
 /// z axes are mirrored).
-pub fn mirror(
-    plane: PoseNums,
-    wobj: PoseNums,
-    point: PoseNums,
-    mir_y: bool,
-) -> Option<PoseNums> {
+pub fn mirror(plane: PoseNums, wobj: PoseNums, point: PoseNums, mir_y: bool) -> Option<PoseNums> {
     let plane = to_pose(plane)?;
     let wobj = to_pose(wobj)?;
     let world = wobj.compose(&to_pose(point)?);
