@@ -470,6 +470,9 @@ pub fn location(span: Span, map: &SourceMap) -> String {
             let (start, _) = map.line_col(span);
             format!("{}:{}:{}", f.path.display(), start.line, start.col)
         }
+        None if crate::exec::modules::is_loaded_file(span.file) => {
+            "<a module loaded at run time>".to_string()
+        }
         None => "<BASE>".to_string(),
     }
 }

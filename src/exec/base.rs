@@ -14,7 +14,7 @@ use crate::rapid::check::types::TypeKind;
 
 /// Types the interpreter models natively, before any record or alias of the BASE package.
 const NATIVE: &[&str] = &[
-    "num", "dnum", "bool", "string", "clock", "rawbytes", "iodev", "dir", "switch", "signaldi",
+    "num", "dnum", "bool", "string", "clock", "rawbytes", "iodev", "dir", "loadsession", "switch", "signaldi",
     "signaldo", "signalai", "signalao", "signalgi", "signalgo",
 ];
 

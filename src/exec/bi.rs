@@ -703,6 +703,7 @@ pub(crate) fn call(m: &mut Machine<'_, '_>, b: B, a: &[BArg]) -> R<Option<Value>
         B::Frames(f) => return super::builtins_frames::call(m, f, a),
         B::RawBytes(r) => return super::builtins_rawbytes::call(m, r, a),
         B::Files(f) => return super::builtins_files::call(m, f, a),
+        B::Modules(mo) => return super::modules::call(m, mo, a),
         B::Tg(t) => return super::trigg::call(m, t, a),
     })
 }

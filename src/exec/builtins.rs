@@ -119,6 +119,8 @@ pub enum B {
     RawBytes(super::builtins_rawbytes::Rb),
     /// Files and directories (`builtins_files.rs`).
     Files(super::builtins_files::Fl),
+    /// Program modules loaded at run time (`modules.rs`).
+    Modules(super::modules::Mo),
     /// A trigger-point definition (`trigg.rs`).
     Tg(super::trigg::Tg),
 }
@@ -530,6 +532,9 @@ pub fn signatures() -> &'static [BuiltinSig] {
         let files = super::builtins_files::TABLE
             .iter()
             .map(|(f, sig)| (B::Files(*f), *sig));
+        let modules = super::modules::TABLE
+            .iter()
+            .map(|(m, sig)| (B::Modules(*m), *sig));
         TABLE
             .iter()
             .copied()
@@ -542,6 +547,7 @@ pub fn signatures() -> &'static [BuiltinSig] {
             .chain(frames)
             .chain(raw)
             .chain(files)
+            .chain(modules)
             .filter_map(|(id, text)| parse_sig(id, text))
             .collect()
     })
@@ -568,7 +574,8 @@ mod tests {
             + super::super::builtins_errors::TABLE.len()
             + super::super::builtins_frames::TABLE.len()
             + super::super::builtins_rawbytes::TABLE.len()
-            + super::super::builtins_files::TABLE.len();
+            + super::super::builtins_files::TABLE.len()
+            + super::super::modules::TABLE.len();
         assert_eq!(signatures().len(), TABLE.len() + extra);
         let tp = lookup("tpwrite").unwrap();
         assert_eq!(tp.params.len(), 6);

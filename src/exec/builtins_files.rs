@@ -120,26 +120,6 @@ pub(crate) const UNSUPPORTED: &[(&str, &str)] = &[
         "ClearIOBuff",
         "serial channels are not modelled, and files have no input buffer to clear",
     ),
-    (
-        "Load",
-        "loading program modules at run time is not modelled",
-    ),
-    (
-        "StartLoad",
-        "loading program modules at run time is not modelled",
-    ),
-    (
-        "WaitLoad",
-        "loading program modules at run time is not modelled",
-    ),
-    (
-        "UnLoad",
-        "unloading program modules at run time is not modelled",
-    ),
-    (
-        "EraseModule",
-        "erasing program modules at run time is not modelled",
-    ),
 ];
 
 /// `EOF_NUM`: what `ReadNum` returns at the end of the file.

@@ -1,5 +1,6 @@
-//! Frames defined from measured positions: `DefFrame`, `DefDFrame`, `DefAccFrame`, and the tool
-//! calibrations `MToolTCPCalib` and `MToolRotCalib`.
+//! Frames defined from measured positions: `DefFrame`, `DefDFrame`, `DefAccFrame`, the tool
+//! calibrations `MToolTCPCalib` and `MToolRotCalib` (robot-held tools) and `SToolTCPCalib` and
+//! `SToolRotCalib` (stationary tools).
 //!
 //! Semantics from the ABB "Technical reference manual - RAPID Instructions, Functions and Data
 //! types" (entries named at each routine); the geometry is `kinematics::frame_fit`. The frame
@@ -8,7 +9,7 @@
 
 use nalgebra::Vector3;
 
-use super::bi::{arg, m_num, motion_call, place, pose_value};
+use super::bi::{arg, m_num, motion_call, place};
 use super::interp::{Machine, R};
 use super::ir::BArg;
 use super::value::Value;
@@ -24,6 +25,8 @@ pub enum F {
     DefAccFrame,
     MToolTCPCalib,
     MToolRotCalib,
+    SToolTCPCalib,
+    SToolRotCalib,
 }
 
 /// The signatures, in the form of `builtins::TABLE`.
@@ -47,6 +50,14 @@ pub const TABLE: &[(F, &str)] = &[
     (
         F::MToolRotCalib,
         "PROC MToolRotCalib(jointtarget RefTip, jointtarget ZPos, \\jointtarget XPos, INOUT tooldata Tool)",
+    ),
+    (
+        F::SToolTCPCalib,
+        "PROC SToolTCPCalib(robtarget Pos1, robtarget Pos2, robtarget Pos3, robtarget Pos4, INOUT tooldata Tool, INOUT num MaxErr, INOUT num MeanErr)",
+    ),
+    (
+        F::SToolRotCalib,
+        "PROC SToolRotCalib(robtarget RefTip, robtarget ZPos, robtarget XPos, INOUT tooldata Tool)",
     ),
 ];
 
@@ -124,7 +135,46 @@ pub(crate) fn call(m: &mut Machine<'_, '_>, f: F, a: &[BArg]) -> R<Option<Value>
             set_tframe(m, a, 3, 1, rot)?;
             None
         }
+        // SToolTCPCalib: the TCP of a stationary tool (its `tframe.trans`, in the world frame)
+        // from four robtargets of a calibrated pointing tool whose TCP touched it from four
+        // orientations; the largest and mean distance (mm) of the four from the result.
+        // Decision: the robtargets are positions in the world frame (`wobj0`), as the manual's
+        // example records them, and the TCP is their mean (the least-squares point).
+        F::SToolTCPCalib => {
+            let p = [
+                point(m, a, 0)?,
+                point(m, a, 1)?,
+                point(m, a, 2)?,
+                point(m, a, 3)?,
+            ];
+            let fit = frame_fit::point_from_touches(&p)
+                .map_err(|e| calib_error(m, "SToolTCPCalib", &e))?;
+            let tcp = Pose::new(fit.point, nalgebra::UnitQuaternion::identity());
+            let [trans, _] = pose_parts(&tcp);
+            set_tframe(m, a, 4, 0, trans)?;
+            store_num(m, a, 5, fit.max_error)?;
+            store_num(m, a, 6, fit.mean_error)?;
+            None
+        }
+        // SToolRotCalib: TCP and orientation of a stationary tool: the TCP at RefTip, the tool's
+        // z axis towards ZPos and its x axis towards XPos (the pointing tool's TCP at the
+        // three points, in the world frame as for SToolTCPCalib); both parts of `tframe` change.
+        F::SToolRotCalib => {
+            let p = [point(m, a, 0)?, point(m, a, 1)?, point(m, a, 2)?];
+            let frame = frame_fit::frame_from_z_and_x(p[0], p[1], p[2], MIN_SPACING_MM)
+                .map_err(|e| calib_error(m, "SToolRotCalib", &e))?;
+            let [trans, rot] = pose_parts(&frame);
+            set_tframe(m, a, 3, 0, trans)?;
+            set_tframe(m, a, 3, 1, rot)?;
+            None
+        }
     })
+}
+
+/// Decision: positions that cannot calibrate a tool are ERR_ARGVALERR, as for the robot-held
+/// tools (the manuals name no error for them).
+fn calib_error(m: &Machine<'_, '_>, name: &str, e: &FrameFitError) -> super::interp::Unwinding {
+    m.rerr("ERR_ARGVALERR", format!("{name}: {e}"))
 }
 
 /// The position (mm) of the robtarget argument `i`.
@@ -161,10 +211,18 @@ fn target_list(m: &Machine<'_, '_>, v: &Value, n: f64, what: &str) -> R<Vec<Vect
         .collect()
 }
 
+/// The `pos` and `orient` of a pose whose translation is in mm.
+fn pose_parts(p: &Pose) -> [Value; 2] {
+    let t = p.translation;
+    [
+        Value::num_record(&[t.x, t.y, t.z]),
+        Value::num_record(&quat_to_wxyz(&p.rotation)),
+    ]
+}
+
 /// A pose whose translation is in mm, as a `pose` value.
 fn mm_pose(p: &Pose) -> Value {
-    let t = p.translation;
-    pose_value(([t.x, t.y, t.z], quat_to_wxyz(&p.rotation)))
+    Value::Record(Box::new(pose_parts(p)))
 }
 
 fn frame_error(m: &Machine<'_, '_>, name: &str, e: &FrameFitError) -> super::interp::Unwinding {

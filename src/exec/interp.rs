@@ -172,6 +172,8 @@ pub struct Machine<'p, 'c> {
     pub(crate) ints: super::interrupts::Interrupts,
     /// The frame depth whose UNDO handler runs now (0: none); its ERROR handler takes no errors.
     pub(crate) undo_depth: usize,
+    /// The modules loaded at run time (`modules.rs`); loading one changes `prog`.
+    pub(crate) modules: super::modules::Session<'p>,
 }
 
 impl<'p, 'c> Machine<'p, 'c> {
@@ -183,10 +185,11 @@ impl<'p, 'c> Machine<'p, 'c> {
         max_depth: usize,
     ) -> Self {
         let next_poll = budget.min(ctl.quantum());
+        let mem = super::modules::initial_memory(prog);
         Machine {
             prog,
-            mem: prog.global_init.clone(),
-            top: prog.global_init.len(),
+            top: mem.len(),
+            mem,
             ret: Value::Unit,
             refs: Vec::new(),
             frames: Vec::new(),
@@ -207,7 +210,13 @@ impl<'p, 'c> Machine<'p, 'c> {
             handling: Vec::new(),
             ints: Default::default(),
             undo_depth: 0,
+            modules: super::modules::Session::new(prog),
         }
+    }
+
+    /// The routines of the active calls, outermost first (what `UnLoad` may not remove).
+    pub(crate) fn active_routines(&self) -> impl Iterator<Item = u32> + '_ {
+        self.frames.iter().map(|f| f.routine)
     }
 
     /// Initialises module data in declaration order, then runs the entry procedure.

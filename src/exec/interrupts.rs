@@ -151,6 +151,11 @@ pub struct Interrupts {
 
 impl Interrupts {
     /// `CONNECT`: `current` is the variable's value; returns the new interrupt number.
+    /// The TRAP routines connected to interrupts.
+    pub fn traps(&self) -> impl Iterator<Item = u32> + '_ {
+        self.table.iter().flatten().map(|e| e.trap)
+    }
+
     pub fn connect(&mut self, current: f64, trap: u32) -> Result<i32, IntError> {
         if let Some(n) = self.known(current) {
             return Err(IntError::AlreadyConnected(n));

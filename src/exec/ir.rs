@@ -263,6 +263,8 @@ pub struct Program {
     pub uses_motion: bool,
     /// The routines compiled to closures, which is what runs.
     pub code: std::sync::Arc<super::compile::Code>,
+    /// What loading modules at run time needs (`modules.rs`).
+    pub dynamic: super::modules::Dynamic,
 }
 
 impl Program {

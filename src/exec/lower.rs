@@ -116,6 +116,8 @@ pub struct Lowerer {
     orient_ty: Option<u16>,
     /// Set when a motion instruction or function is lowered.
     uses_motion: bool,
+    /// Set when `Load` or `StartLoad` is lowered (`modules.rs`).
+    loads_modules: bool,
 }
 
 type L<T> = Option<T>;
@@ -156,6 +158,7 @@ pub fn lower_program(
         pos_ty: None,
         orient_ty: None,
         uses_motion: false,
+        loads_modules: false,
     };
     lw.collect_types(modules);
     lw.pos_ty = match lw.types.lookup("pos") {
@@ -252,6 +255,7 @@ pub fn lower_program(
         errno_slot,
         uses_motion: lw.uses_motion,
         code: Default::default(),
+        dynamic: super::modules::Dynamic::new(lw.loads_modules),
     };
     if !failed {
         program.code = std::sync::Arc::new(super::compile::compile(&program));
@@ -1513,6 +1517,12 @@ impl Lowerer {
                 }
             };
             let bargs = self.bind_builtin(sig, args, span)?;
+            // A module loaded at run time may move the robot.
+            self.loads_modules |= matches!(
+                sig.id,
+                B::Modules(super::modules::Mo::Load | super::modules::Mo::StartLoad)
+            );
+            self.uses_motion |= self.loads_modules;
             self.uses_motion |= matches!(
                 sig.id,
                 B::Motion(_)

@@ -26,6 +26,7 @@ mod interp;
 pub mod interrupts;
 pub mod ir;
 pub mod lower;
+pub mod modules;
 mod motion_wait;
 pub mod observe;
 pub mod pers_save;
@@ -96,7 +97,7 @@ pub struct EventRoutines<'a> {
 pub const BASE_FILE: ast::FileId = ast::FileId(u32::MAX);
 
 /// The parsed BASE module, parsed once per process.
-fn base_module() -> Result<&'static ast::Module, Vec<Diagnostic>> {
+pub(crate) fn base_module() -> Result<&'static ast::Module, Vec<Diagnostic>> {
     static BASE: std::sync::OnceLock<Result<ast::Module, Vec<Diagnostic>>> =
         std::sync::OnceLock::new();
     BASE.get_or_init(|| {
@@ -121,7 +122,12 @@ pub fn load(modules: &[&ast::Module], signals: &SignalTable) -> (Option<Program>
     let mut all = Vec::with_capacity(modules.len() + 1);
     all.push(base);
     all.extend_from_slice(modules);
-    lower::lower_program(&all, signals)
+    let (mut program, diags) = lower::lower_program(&all, signals);
+    if let Some(p) = &mut program {
+        // Module loading at run time checks and lowers the program's modules again.
+        p.dynamic.set_modules(modules);
+    }
+    (program, diags)
 }
 
 /// Runs the checker on the program's units as one task, with the configured signals known to it

@@ -81,6 +81,9 @@ impl TypeRegistry {
             ("rawbytes", Ty::RawBytes),
             ("iodev", Ty::IoDev),
             ("dir", Ty::Dir),
+            // A `loadsession` holds a handle as an `iodev` does (`modules.rs`); the checker
+            // keeps the two types apart.
+            ("loadsession", Ty::IoDev),
             ("switch", Ty::Switch),
             ("syncident", Ty::SyncIdent),
             ("anytype", Ty::Any),

@@ -216,6 +216,53 @@ pub fn tcp_from_flange_poses(flanges: &[Pose]) -> Result<TcpFit, FrameFitError> 
     })
 }
 
+/// A fixed point found from several measurements of it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PointFit {
+    /// The least-squares point: the mean of the measurements.
+    pub point: Vector3<f64>,
+    /// The largest distance of a measurement from the point.
+    pub max_error: f64,
+    /// The mean of those distances.
+    pub mean_error: f64,
+}
+
+/// The point that several measured positions of one fixed point agree on best
+/// (`SToolTCPCalib`: the TCP of a known pointing tool touched the stationary TCP from several
+/// orientations), with the spread of the measurements around it.
+pub fn point_from_touches(points: &[Vector3<f64>]) -> Result<PointFit, FrameFitError> {
+    if points.is_empty() {
+        return Err(FrameFitError::TooFewPoints {
+            given: 0,
+            needed: 1,
+        });
+    }
+    let n = points.len() as f64;
+    let point = points.iter().sum::<Vector3<f64>>() / n;
+    let errors: Vec<f64> = points.iter().map(|p| (p - point).norm()).collect();
+    Ok(PointFit {
+        point,
+        max_error: errors.iter().copied().fold(0.0, f64::max),
+        mean_error: errors.iter().sum::<f64>() / n,
+    })
+}
+
+/// The frame with its origin in `origin`, its z axis towards `z_point` and `x_point` in its xz
+/// plane on the positive x side (`SToolRotCalib`): the frame through the three points with x and
+/// y renamed z and x, a cyclic change that keeps it right-handed.
+pub fn frame_from_z_and_x(
+    origin: Vector3<f64>,
+    z_point: Vector3<f64>,
+    x_point: Vector3<f64>,
+    min_distance: f64,
+) -> Result<Pose, FrameFitError> {
+    let f = frame_from_points([origin, z_point, x_point], FrameOrigin::First, min_distance)?;
+    let r = f.rotation_matrix();
+    let column = |i: usize| -> Vector3<f64> { r.column(i).into_owned() };
+    let rotation = Matrix3::from_columns(&[column(1), column(2), column(0)]);
+    Ok(Pose::from_matrix_parts(&rotation, origin))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

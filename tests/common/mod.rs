@@ -54,6 +54,9 @@ pub fn location(
                 .unwrap_or_default();
             format!("{name}:{}:{}", lc.line, lc.col)
         }
+        None if rapidvc::exec::modules::is_loaded_file(span.file) => {
+            "<a module loaded at run time>".into()
+        }
         None => "<BASE>".into(),
     }
 }

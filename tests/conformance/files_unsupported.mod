@@ -1,12 +1,10 @@
 MODULE FilesUnsupportedArea
-    ! File and module built-ins that are not modelled are refused when the program loads, each
+    ! File built-ins that are not modelled are refused when the program loads, each
     ! with its reason.
     VAR iodev f;
     VAR num n;
 
     PROC main()
         ReadAnyBin f, n;
-        Load "HOME:/extra.mod";
-        EraseModule "Extra";
     ENDPROC
 ENDMODULE
