@@ -6,7 +6,8 @@ use nalgebra::{UnitQuaternion, Vector3};
 use proptest::prelude::*;
 use rapidvc::kinematics::Pose;
 use rapidvc::kinematics::frame_fit::{
-    FrameOrigin, displacement_from_triples, fit_rigid, frame_from_points, tcp_from_flange_poses,
+    FrameOrigin, displacement_from_triples, fit_rigid, frame_from_points, frame_from_z_and_x,
+    point_from_touches, tcp_from_flange_poses,
 };
 use std::f64::consts::PI;
 
@@ -114,5 +115,39 @@ proptest! {
         prop_assert!((fit.tcp - tcp).norm() < 1e-7, "{:?} vs {:?}", fit.tcp, tcp);
         prop_assert!((fit.fixed - fixed).norm() < 1e-7);
         prop_assert!(fit.max_error < 1e-7);
+    }
+
+    /// SToolRotCalib: a point on the positive z axis and one in the xz plane on the positive x
+    /// side of a frame give it back, with the origin at the reference tip.
+    #[test]
+    fn z_and_x_points_give_back_their_frame(
+        frame in any_pose(),
+        z in 0.05..1.0f64,
+        x in 0.05..1.0f64,
+        along_z in -1.0..1.0f64,
+    ) {
+        let origin = frame.translation;
+        let z_point = frame.transform_point(&Vector3::new(0.0, 0.0, z));
+        let x_point = frame.transform_point(&Vector3::new(x, 0.0, along_z));
+        let back = frame_from_z_and_x(origin, z_point, x_point, 1e-6).unwrap();
+        prop_assert!(back.distance_m(&frame) < 1e-9);
+        prop_assert!(back.angle_to_rad(&frame) < 1e-8, "{:?} vs {:?}", back, frame);
+    }
+
+    /// SToolTCPCalib: touches spread symmetrically around a point (each offset and its
+    /// negative) give back the point, and their distances from it as the errors.
+    #[test]
+    fn touches_give_back_their_point(
+        centre in prop::array::uniform3(-2.0..2.0f64),
+        a in prop::array::uniform3(-0.01..0.01f64),
+        b in prop::array::uniform3(-0.01..0.01f64),
+    ) {
+        let centre = Vector3::from(centre);
+        let (a, b) = (Vector3::from(a), Vector3::from(b));
+        let fit = point_from_touches(&[centre + a, centre - a, centre + b, centre - b]).unwrap();
+        prop_assert!((fit.point - centre).norm() < 1e-12);
+        let (big, small) = (a.norm().max(b.norm()), a.norm().min(b.norm()));
+        prop_assert!((fit.max_error - big).abs() < 1e-12);
+        prop_assert!((fit.mean_error - (big + small) / 2.0).abs() < 1e-12);
     }
 }
