@@ -14,8 +14,22 @@ use crate::rapid::check::types::TypeKind;
 
 /// Types the interpreter models natively, before any record or alias of the BASE package.
 const NATIVE: &[&str] = &[
-    "num", "dnum", "bool", "string", "clock", "rawbytes", "iodev", "dir", "loadsession", "switch", "signaldi",
-    "signaldo", "signalai", "signalao", "signalgi", "signalgo",
+    "num",
+    "dnum",
+    "bool",
+    "string",
+    "clock",
+    "rawbytes",
+    "iodev",
+    "dir",
+    "loadsession",
+    "switch",
+    "signaldi",
+    "signaldo",
+    "signalai",
+    "signalao",
+    "signalgi",
+    "signalgo",
 ];
 
 /// The BASE package's types the interpreter can represent, in table order.

@@ -151,7 +151,7 @@ impl Dynamic {
 
     /// Records the program's own modules (the BASE module not among them).
     pub(crate) fn set_modules(&mut self, modules: &[&ast::Module]) {
-        self.names = modules.iter().map(|m| m.name.name.clone()).collect();
+        self.names = modules.iter().map(|m| m.name.name.to_string()).collect();
         if self.loads {
             let file = modules.first().map(|m| m.span.file).unwrap_or_default();
             self.sources = Some(Arc::new(ast::SourceUnit {
@@ -396,7 +396,9 @@ pub(crate) fn call(m: &mut Machine<'_, '_>, mo: Mo, a: &[BArg]) -> R<Option<Valu
                     ));
                 }
             };
-            Ok(Some(Value::Num((CALENDAR_START_UNIX_S + at_s.floor()) as f32)))
+            Ok(Some(Value::Num(
+                (CALENDAR_START_UNIX_S + at_s.floor()) as f32,
+            )))
         }
     }
 }
@@ -492,7 +494,8 @@ fn first_error<'d>(
 fn bind(m: &mut Machine<'_, '_>, path: FsPath, bytes: &[u8], check_ref: bool, what: &str) -> R<()> {
     let root = m.modules.root;
     let Some(sources) = root.dynamic.sources.clone() else {
-        let message = format!("{what}: internal error: the program was not prepared for loading modules");
+        let message =
+            format!("{what}: internal error: the program was not prepared for loading modules");
         return Err(m.stop_with(message));
     };
     let (text, encoding) = match crate::rapid::source::decode(bytes) {
@@ -528,7 +531,7 @@ fn bind(m: &mut Machine<'_, '_>, path: FsPath, bytes: &[u8], check_ref: bool, wh
         );
         return Err(m.rerr("ERR_SYNTAX", message));
     };
-    l.name = module.name.name.clone();
+    l.name = module.name.name.to_string();
     if loaded_index(m, &l.name).is_some() || own_module(m, &l.name).is_some() {
         let message = format!("{what}: module `{}` is already loaded in the task", l.name);
         return Err(m.rerr("ERR_LOADED", message));
@@ -702,7 +705,10 @@ fn unload(m: &mut Machine<'_, '_>, i: usize, what: &str) -> R<()> {
     let busy = m.active_routines().find(|&r| moves(r));
     let trap = m.ints.traps().find(|&r| moves(r));
     let reason = match (busy, trap) {
-        (Some(r), _) => Some(format!("routine `{}` is running", old.routines[r as usize].name)),
+        (Some(r), _) => Some(format!(
+            "routine `{}` is running",
+            old.routines[r as usize].name
+        )),
         (None, Some(r)) => Some(format!(
             "TRAP `{}` is connected to an interrupt (IDelete it first)",
             old.routines[r as usize].name
