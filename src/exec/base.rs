@@ -14,22 +14,8 @@ use crate::rapid::check::types::TypeKind;
 
 /// Types the interpreter models natively, before any record or alias of the BASE package.
 const NATIVE: &[&str] = &[
-    "num",
-    "dnum",
-    "bool",
-    "string",
-    "clock",
-    "rawbytes",
-    "iodev",
-    "dir",
-    "loadsession",
-    "switch",
-    "signaldi",
-    "signaldo",
-    "signalai",
-    "signalao",
-    "signalgi",
-    "signalgo",
+    "num", "dnum", "bool", "string", "clock", "rawbytes", "iodev", "dir", "switch", "signaldi",
+    "signaldo", "signalai", "signalao", "signalgi", "signalgo",
 ];
 
 /// The BASE package's types the interpreter can represent, in table order.
@@ -44,6 +30,8 @@ fn select(table: &BuiltinTable) -> Selection {
     let tt = &table.types;
     let mut known: std::collections::HashSet<String> =
         NATIVE.iter().map(|n| n.to_string()).collect();
+    // A `loadsession` is a handle the interpreter keeps as it keeps an `iodev` (`modules.rs`).
+    known.insert("loadsession".to_string());
     let mut types = Vec::new();
     let mut unmodelled = Vec::new();
     for (_, def) in tt.iter() {
