@@ -3,7 +3,7 @@
 //! when `--save-home` asks for them, and a bad `--home` is a usage error before the run.
 //!
 //! Cases are `tests/fixtures/files/<case>.mod` with the expected TP output in `<case>.out`; the
-//! seed folder is `tests/fixtures/files/home/`.
+//! seed folder is `tests/fixtures/files/home/`. A module seeded there is loaded at run time.
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
@@ -95,4 +95,19 @@ fn without_home_the_program_sees_an_empty_volume() {
     );
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert!(stderr.contains("ERR_FILEOPEN"), "{stderr}");
+}
+
+#[test]
+fn a_module_seeded_in_home_is_loaded_moves_the_robot_and_fails_where_it_should() {
+    let home = fixtures().join("home");
+    let out = run("load_station", &["--home".as_ref(), home.as_os_str()]);
+    common::assert_tp_output(&fixtures(), "load_station", &out.stdout);
+    assert!(!out.status.success(), "the division by zero ends the run");
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(stderr.contains("ERR_DIVZERO"), "{stderr}");
+    assert!(
+        stderr.contains("in station_fail at <a module loaded at run time>"),
+        "{stderr}"
+    );
+    assert!(stderr.contains("load_station.mod:10:9"), "{stderr}");
 }
