@@ -123,6 +123,10 @@ pub enum B {
     Modules(super::modules::Mo),
     /// A trigger-point definition (`trigg.rs`).
     Tg(super::trigg::Tg),
+    /// Vector geometry, mirroring and `dnum` arithmetic (`builtins_math.rs`).
+    Math(super::builtins_math::Mt),
+    /// Tasks, mechanical units, the system and the running routine (`builtins_tasks.rs`).
+    Task(super::builtins_tasks::Tk),
 }
 
 const TABLE: &[(B, &str)] = &[
@@ -535,6 +539,12 @@ pub fn signatures() -> &'static [BuiltinSig] {
         let modules = super::modules::TABLE
             .iter()
             .map(|(m, sig)| (B::Modules(*m), *sig));
+        let math = super::builtins_math::TABLE
+            .iter()
+            .map(|(f, sig)| (B::Math(*f), *sig));
+        let task = super::builtins_tasks::TABLE
+            .iter()
+            .map(|(t, sig)| (B::Task(*t), *sig));
         TABLE
             .iter()
             .copied()
@@ -548,6 +558,8 @@ pub fn signatures() -> &'static [BuiltinSig] {
             .chain(raw)
             .chain(files)
             .chain(modules)
+            .chain(math)
+            .chain(task)
             .filter_map(|(id, text)| parse_sig(id, text))
             .collect()
     })
@@ -575,6 +587,8 @@ mod tests {
             + super::super::builtins_frames::TABLE.len()
             + super::super::builtins_rawbytes::TABLE.len()
             + super::super::builtins_files::TABLE.len()
+            + super::super::builtins_math::TABLE.len()
+            + super::super::builtins_tasks::TABLE.len()
             + super::super::modules::TABLE.len();
         assert_eq!(signatures().len(), TABLE.len() + extra);
         let tp = lookup("tpwrite").unwrap();
