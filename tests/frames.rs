@@ -1,5 +1,5 @@
 //! Frames the controller keeps, run through `rapidvc run` with the default robot: program
-//! displacement (`PDispOn`, `PDispSet`, `PDispOff`), the current position in the displacement
+//! displacement (`PDispOn`, `PDispSet`, `PDispOff`, `C_PROGDISP`), the current position in the displacement
 //! frame, and reading the robot of a named task.
 //!
 //! Each case is `tests/fixtures/frames/<case>.mod` (or a folder `<case>/` of several tasks) with
@@ -36,6 +36,12 @@ fn check(name: &str) {
 #[test]
 fn displacement() {
     check("displacement");
+}
+
+/// `C_PROGDISP` follows `PDispSet`, `PDispOn` and `PDispOff`.
+#[test]
+fn progdisp_data() {
+    check("progdisp");
 }
 
 #[test]

@@ -958,7 +958,11 @@ fn motion(m: &mut Machine<'_, '_>, name: &'static str, a: &[BArg]) -> R<Option<V
         }
         None => false,
     };
-    motion_call(m, name, &args, sig.ret.is_some(), other_task)
+    let r = motion_call(m, name, &args, sig.ret.is_some(), other_task)?;
+    if matches!(name, "PDispOn" | "PDispSet" | "PDispOff") {
+        super::builtins_frames::progdisp_changed(m)?;
+    }
+    Ok(r)
 }
 
 /// Hands a motion instruction (`function` false) or function to the motion port, from the

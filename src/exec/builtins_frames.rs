@@ -171,6 +171,24 @@ pub(crate) fn call(m: &mut Machine<'_, '_>, f: F, a: &[BArg]) -> R<Option<Value>
     })
 }
 
+/// Keeps `C_PROGDISP` equal to the motion port's active program displacement after `PDispOn`,
+/// `PDispSet` and `PDispOff`. Decision: `C_PROGDISP` is read-only to the program (the checker
+/// refuses an assignment); the displacement changes through those instructions only.
+pub(crate) fn progdisp_changed(m: &mut Machine<'_, '_>) -> R<()> {
+    let prog = m.prog;
+    let Some(slot) = prog
+        .globals
+        .iter()
+        .position(|g| g.name.eq_ignore_ascii_case("C_PROGDISP"))
+    else {
+        return Ok(());
+    };
+    if let Some(v) = motion_call(m, "C_PROGDISP", &[], true, false)? {
+        m.mem[slot] = v;
+    }
+    Ok(())
+}
+
 /// Decision: positions that cannot calibrate a tool are ERR_ARGVALERR, as for the robot-held
 /// tools (the manuals name no error for them).
 fn calib_error(m: &Machine<'_, '_>, name: &str, e: &FrameFitError) -> super::interp::Unwinding {

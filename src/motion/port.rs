@@ -790,6 +790,7 @@ impl MotionPort for RapidMotion {
                 }
                 Ok(v)
             }
+            "C_PROGDISP" => Ok(self.progdisp_value()),
             "CJointT" => {
                 self.sync(clock);
                 let q = self.planner.planned_end_joints();

@@ -1,4 +1,4 @@
-//! Program displacement: `PDispOn`, `PDispSet`, `PDispOff`.
+//! Program displacement: `PDispOn`, `PDispSet`, `PDispOff`, and `C_PROGDISP` that shows it.
 //!
 //! As the ABB manuals describe program displacement (Technical reference manual, RAPID
 //! Instructions: `PDispOn`, `PDispSet`, `PDispOff`; RAPID overview, "Program displacement"), the
@@ -72,6 +72,19 @@ impl RapidMotion {
             return Err(bad(name));
         }
         Ok(())
+    }
+}
+
+impl RapidMotion {
+    /// `C_PROGDISP`: the active displacement frame (mm) and no external-axis offsets (`9E+09`,
+    /// the robot has no external axes).
+    pub(super) fn progdisp_value(&self) -> Value {
+        let t = self.progdisp.translation * 1e3;
+        let pose = super::record(vec![
+            super::nums(&[t.x, t.y, t.z]),
+            super::nums(&self.progdisp.quat_wxyz()),
+        ]);
+        super::record(vec![pose, super::nums(&[9e9; 6])])
     }
 }
 
