@@ -668,6 +668,7 @@ pub(crate) fn call(m: &mut Machine<'_, '_>, b: B, a: &[BArg]) -> R<Option<Value>
         B::Frames(f) => return super::builtins_frames::call(m, f, a),
         B::RawBytes(r) => return super::builtins_rawbytes::call(m, r, a),
         B::Files(f) => return super::builtins_files::call(m, f, a),
+        B::Modules(mo) => return super::modules::call(m, mo, a),
         B::Tg(t) => return super::trigg::call(m, t, a),
         B::Math(f) => return super::builtins_math::call(m, f, a),
         B::Task(t) => return super::builtins_tasks::call(m, t, a),
@@ -960,7 +961,11 @@ fn motion(m: &mut Machine<'_, '_>, name: &'static str, a: &[BArg]) -> R<Option<V
         }
         None => false,
     };
-    motion_call(m, name, &args, sig.ret.is_some(), other_task)
+    let r = motion_call(m, name, &args, sig.ret.is_some(), other_task)?;
+    if matches!(name, "PDispOn" | "PDispSet" | "PDispOff") {
+        super::builtins_frames::progdisp_changed(m)?;
+    }
+    Ok(r)
 }
 
 /// Hands a motion instruction (`function` false) or function to the motion port, from the
