@@ -68,6 +68,9 @@ fn select(table: &BuiltinTable) -> Selection {
             _ if def.name.eq_ignore_ascii_case("triggdata") => {
                 Some(super::trigg::TRIGGDATA_DECL.to_string())
             }
+            _ if def.name.eq_ignore_ascii_case("datapos") => {
+                Some(super::builtins_data::DATAPOS_DECL.to_string())
+            }
             // A mechanical unit is known by its name (`builtins_tasks.rs`).
             _ if def.name.eq_ignore_ascii_case("mecunit") => {
                 Some(super::builtins_tasks::MECUNIT_DECL.to_string())

@@ -180,6 +180,8 @@ pub struct Machine<'p, 'c> {
     pub(crate) undo_depth: usize,
     /// The event routine that runs now, as an `event_type` value (0: EVENT_NONE).
     pub(crate) event: u8,
+    /// The data searches of `SetDataSearch`, as global slots; a `datapos` holds the number.
+    pub(crate) searches: Vec<Vec<u32>>,
 }
 
 impl<'p, 'c> Machine<'p, 'c> {
@@ -216,6 +218,7 @@ impl<'p, 'c> Machine<'p, 'c> {
             ints: Default::default(),
             undo_depth: 0,
             event: 0,
+            searches: Vec::new(),
         }
     }
 

@@ -242,6 +242,11 @@ pub struct GlobalIr {
     pub shared_pers: bool,
     pub init: Option<Ex>,
     pub span: Span,
+    /// The module that declares it (`BASE` for predefined data, empty for I/O signals), for
+    /// `SetDataSearch \InMod`.
+    pub module: std::sync::Arc<str>,
+    /// Declared `LOCAL` (`SetDataSearch \LocalSym`).
+    pub local: bool,
 }
 
 /// The loaded program of one task.

@@ -178,6 +178,8 @@ pub fn lower_program(
                     shared_pers: false,
                     init: None,
                     span: Span::default(),
+                    module: std::sync::Arc::from("BASE"),
+                    local: false,
                 });
                 lw.global_init.push(d.value);
                 lw.global_map.insert(
@@ -204,6 +206,8 @@ pub fn lower_program(
             shared_pers: false,
             init: None,
             span: Span::default(),
+            module: std::sync::Arc::from(""),
+            local: false,
         });
         lw.global_init.push(Value::Signal(i as u32));
         lw.global_map.insert(
@@ -399,6 +403,7 @@ impl Lowerer {
         let mut out = Vec::new();
         for (m, module) in modules.iter().enumerate() {
             self.module = m;
+            let module_name: std::sync::Arc<str> = std::sync::Arc::from(module.name.name.as_str());
             for item in &module.items {
                 let ast::Item::Data(d) = item else { continue };
                 let Some(ty) = self.resolve_type(&d.type_name) else {
@@ -442,6 +447,8 @@ impl Lowerer {
                     shared_pers: pers && d.scope == ast::Scope::Global,
                     init: None,
                     span: d.span,
+                    module: std::sync::Arc::clone(&module_name),
+                    local: d.scope == ast::Scope::Local,
                 });
                 self.global_init.push(if dims.is_empty() {
                     self.types.default_value(ty)
