@@ -223,23 +223,14 @@ pub(crate) fn call(m: &mut Machine<'_, '_>, b: B, a: &[BArg]) -> R<Option<Value>
                 opt_num(m, a, 5)?.unwrap_or(0.0),
                 opt_num(m, a, 6)?.unwrap_or(0.0),
             ];
-            let trans = rt.child(0).and_then(|v| v.num_fields::<3>());
-            let rot = rt.child(1).and_then(|v| v.num_fields::<4>());
-            let (Some(t), Some(q)) = (trans, rot) else {
-                return Err(m.type_bug("robtarget", &rt));
-            };
-            let Some((nt, nq)) = rp::rel_tool(t, q, d, r) else {
+            let (t, q) = robtarget_pose(m, &rt)?;
+            let Some(moved) = rp::rel_tool(t, q, d, r) else {
                 return Err(m.rerr(
                     "ERR_ARGVALERR",
                     "RelTool: the robtarget's orientation is not a valid quaternion",
                 ));
             };
-            if let Some(v) = rt.child_mut(0) {
-                *v = Value::num_record(&nt);
-            }
-            if let Some(v) = rt.child_mut(1) {
-                *v = Value::num_record(&nq);
-            }
+            set_robtarget_pose(&mut rt, moved);
             Some(rt)
         }
         B::OrientZYX => {
@@ -768,6 +759,27 @@ fn pose_arg(m: &mut Machine<'_, '_>, a: &[BArg], i: usize) -> R<rp::PoseNums> {
     match (t, q) {
         (Some(t), Some(q)) => Ok((t, q)),
         _ => Err(m.type_bug("pose", &v)),
+    }
+}
+
+/// The position and orientation of a robtarget value.
+pub(super) fn robtarget_pose(m: &Machine<'_, '_>, rt: &Value) -> R<rp::PoseNums> {
+    let trans = rt.child(0).and_then(|v| v.num_fields::<3>());
+    let rot = rt.child(1).and_then(|v| v.num_fields::<4>());
+    match (trans, rot) {
+        (Some(t), Some(q)) => Ok((t, q)),
+        _ => Err(m.type_bug("robtarget", rt)),
+    }
+}
+
+/// Replaces the position and orientation of a robtarget value; its configuration and external
+/// axes stay.
+pub(super) fn set_robtarget_pose(rt: &mut Value, (t, q): rp::PoseNums) {
+    if let Some(v) = rt.child_mut(0) {
+        *v = Value::num_record(&t);
+    }
+    if let Some(v) = rt.child_mut(1) {
+        *v = Value::num_record(&q);
     }
 }
 

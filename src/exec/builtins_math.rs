@@ -5,7 +5,7 @@
 //! types" (entries named at each routine). The `dnum` functions compute as their `num`
 //! counterparts do, in f64 without the rounding to f32, and give the same errors.
 
-use super::bi::{arg, m_num, opt_num, rec3, signal};
+use super::bi::{arg, m_num, opt_num, rec3, robtarget_pose, set_robtarget_pose, signal};
 use super::interp::{Machine, R};
 use super::ir::BArg;
 use super::rapid_pose as rp;
@@ -188,12 +188,7 @@ fn wobj_frame(m: &Machine<'_, '_>, w: &Value) -> R<rp::PoseNums> {
 /// Decision: the configuration and the external axes of Point are kept as they are.
 fn mir_pos(m: &mut Machine<'_, '_>, a: &[BArg]) -> R<Value> {
     let mut point = arg(m, a, 0)?.unwrap_or(Value::Unit);
-    let (Some(t), Some(q)) = (
-        point.child(0).and_then(|x| x.num_fields::<3>()),
-        point.child(1).and_then(|x| x.num_fields::<4>()),
-    ) else {
-        return Err(m.type_bug("robtarget", &point));
-    };
+    let pose = robtarget_pose(m, &point)?;
     let plane = arg(m, a, 1)?.unwrap_or(Value::Unit);
     let plane = wobj_frame(m, &plane)?;
     let wobj = match arg(m, a, 2)? {
@@ -201,17 +196,12 @@ fn mir_pos(m: &mut Machine<'_, '_>, a: &[BArg]) -> R<Value> {
         None => ([0.0; 3], [1.0, 0.0, 0.0, 0.0]),
     };
     let mir_y = a.get(3).is_some_and(|x| m.arg_given(x));
-    let Some((t, q)) = rp::mirror(plane, wobj, (t, q), mir_y) else {
+    let Some(mirrored) = rp::mirror(plane, wobj, pose, mir_y) else {
         return Err(m.rerr(
             "ERR_ARGVALERR",
             "MirPos: an orientation is not a valid quaternion",
         ));
     };
-    if let Some(x) = point.child_mut(0) {
-        *x = Value::num_record(&t);
-    }
-    if let Some(x) = point.child_mut(1) {
-        *x = Value::num_record(&q);
-    }
+    set_robtarget_pose(&mut point, mirrored);
     Ok(point)
 }
