@@ -30,6 +30,8 @@ fn select(table: &BuiltinTable) -> Selection {
     let tt = &table.types;
     let mut known: std::collections::HashSet<String> =
         NATIVE.iter().map(|n| n.to_string()).collect();
+    // A `loadsession` is a handle the interpreter keeps as it keeps an `iodev` (`modules.rs`).
+    known.insert("loadsession".to_string());
     let mut types = Vec::new();
     let mut unmodelled = Vec::new();
     for (_, def) in tt.iter() {

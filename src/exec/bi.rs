@@ -659,6 +659,7 @@ pub(crate) fn call(m: &mut Machine<'_, '_>, b: B, a: &[BArg]) -> R<Option<Value>
         B::Frames(f) => return super::builtins_frames::call(m, f, a),
         B::RawBytes(r) => return super::builtins_rawbytes::call(m, r, a),
         B::Files(f) => return super::builtins_files::call(m, f, a),
+        B::Modules(mo) => return super::modules::call(m, mo, a),
         B::Tg(t) => return super::trigg::call(m, t, a),
         B::Math(f) => return super::builtins_math::call(m, f, a),
         B::Task(t) => return super::builtins_tasks::call(m, t, a),

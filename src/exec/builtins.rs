@@ -119,6 +119,8 @@ pub enum B {
     RawBytes(super::builtins_rawbytes::Rb),
     /// Files and directories (`builtins_files.rs`).
     Files(super::builtins_files::Fl),
+    /// Program modules loaded at run time (`modules.rs`).
+    Modules(super::modules::Mo),
     /// A trigger-point definition (`trigg.rs`).
     Tg(super::trigg::Tg),
     /// Vector geometry, mirroring and `dnum` arithmetic (`builtins_math.rs`).
@@ -534,6 +536,9 @@ pub fn signatures() -> &'static [BuiltinSig] {
         let files = super::builtins_files::TABLE
             .iter()
             .map(|(f, sig)| (B::Files(*f), *sig));
+        let modules = super::modules::TABLE
+            .iter()
+            .map(|(m, sig)| (B::Modules(*m), *sig));
         let math = super::builtins_math::TABLE
             .iter()
             .map(|(f, sig)| (B::Math(*f), *sig));
@@ -552,6 +557,7 @@ pub fn signatures() -> &'static [BuiltinSig] {
             .chain(frames)
             .chain(raw)
             .chain(files)
+            .chain(modules)
             .chain(math)
             .chain(task)
             .filter_map(|(id, text)| parse_sig(id, text))
@@ -582,7 +588,8 @@ mod tests {
             + super::super::builtins_rawbytes::TABLE.len()
             + super::super::builtins_files::TABLE.len()
             + super::super::builtins_math::TABLE.len()
-            + super::super::builtins_tasks::TABLE.len();
+            + super::super::builtins_tasks::TABLE.len()
+            + super::super::modules::TABLE.len();
         assert_eq!(signatures().len(), TABLE.len() + extra);
         let tp = lookup("tpwrite").unwrap();
         assert_eq!(tp.params.len(), 6);
