@@ -182,6 +182,8 @@ pub struct Machine<'p, 'c> {
     pub(crate) modules: super::modules::Session<'p>,
     /// The event routine that runs now, as an `event_type` value (0: EVENT_NONE).
     pub(crate) event: u8,
+    /// The data searches of `SetDataSearch`, as global slots; a `datapos` holds the number.
+    pub(crate) searches: Vec<Vec<u32>>,
 }
 
 impl<'p, 'c> Machine<'p, 'c> {
@@ -220,6 +222,7 @@ impl<'p, 'c> Machine<'p, 'c> {
             undo_depth: 0,
             modules: super::modules::Session::new(prog),
             event: 0,
+            searches: Vec::new(),
         }
     }
 
