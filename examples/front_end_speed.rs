@@ -34,27 +34,44 @@ fn process_cpu_s() -> f64 {
     tv(usage.ru_utime) + tv(usage.ru_stime)
 }
 
+/// CPU time of the calling thread, in seconds: with the helpers as busy as it is, this is about
+/// the wall time of a parallel phase on an idle machine (the machine is often shared).
+#[allow(unsafe_code)]
+fn thread_cpu_s() -> f64 {
+    // SAFETY: an all-zero timespec is a valid value of the plain C struct.
+    let mut t: libc::timespec = unsafe { std::mem::zeroed() };
+    // SAFETY: `t` is valid and writable; the clock id exists on Linux.
+    if unsafe { libc::clock_gettime(libc::CLOCK_THREAD_CPUTIME_ID, &mut t) } != 0 {
+        return 0.0;
+    }
+    t.tv_sec as f64 + t.tv_nsec as f64 * 1e-9
+}
+
 /// Runs `f` `reps` times and prints the best wall and CPU throughput over `bytes`. What `f`
 /// returns is dropped after the clocks are read: `rapidvc check` does not free its trees and
 /// tables before it exits (`cli::check::run`), so freeing them is not part of its cost.
 fn measure<T>(label: &str, bytes: usize, reps: usize, mut f: impl FnMut() -> T) {
     let mut best_wall = f64::INFINITY;
     let mut best_cpu = f64::INFINITY;
+    let mut best_thread = f64::INFINITY;
     for _ in 0..reps {
         let wall = Instant::now();
         let cpu = process_cpu_s();
+        let thread = thread_cpu_s();
         let result = black_box(f());
+        best_thread = best_thread.min(thread_cpu_s() - thread);
         best_cpu = best_cpu.min(process_cpu_s() - cpu);
         best_wall = best_wall.min(wall.elapsed().as_secs_f64());
         drop(result);
     }
     let mb = bytes as f64 / 1e6;
     println!(
-        "{label:24} {:8.1} MB/s wall  {:8.1} MB/s CPU  (best of {reps}: {:.3} s wall, {:.3} s CPU)",
+        "{label:24} {:8.1} MB/s wall  {:8.1} MB/s CPU  (best of {reps}: {:.3} s wall, {:.3} s CPU, {:.3} s calling thread)",
         mb / best_wall,
         mb / best_cpu.max(1e-9),
         best_wall,
-        best_cpu
+        best_cpu,
+        best_thread
     );
 }
 

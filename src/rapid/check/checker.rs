@@ -2,8 +2,7 @@
 //! expression and call. Linear in the size of the program; lookups do not allocate.
 
 use super::builtins::{
-    self, BuiltinTable, Mode, ParamGroup, ParamSig, ParamType, PredefStorage, RoutineClass,
-    Signature,
+    self, BuiltinTable, Mode, ParamGroup, ParamSig, ParamType, PredefStorage, Signature,
 };
 use super::names::{NameKey, NameMap, is_placeholder, suggest};
 use super::program::*;
@@ -16,6 +15,7 @@ use crate::rapid::ast::{
 use crate::rapid::diag::Diagnostic;
 use std::sync::Arc;
 
+mod collect;
 mod parallel;
 
 /// What a data reference's root is, for assignment and argument-mode rules.
@@ -238,7 +238,7 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
 
     // ------------------------------------------------------------------ collection
 
-    pub(super) fn collect(&mut self, task: &TaskInput<'_>) {
+    pub(super) fn collect(&mut self, task: &TaskInput<'_>, parallel: bool) {
         // Modules first so that module indices are known.
         let mut module_names: NameMap<Span> = NameMap::default();
         for (ui, unit) in task.units.iter().copied().enumerate() {
@@ -344,20 +344,8 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
         }
         // The types are complete: data, routines and bodies only look them up.
         Arc::make_mut(&mut self.types).freeze();
-        // Data and routines.
-        let mut midx = 0;
-        for (ui, unit) in task.units.iter().copied().enumerate() {
-            for (mi, m) in unit.modules.iter().enumerate() {
-                for (ii, item) in m.items.iter().enumerate() {
-                    match item {
-                        Item::Data(d) => self.collect_data(midx, d),
-                        Item::Routine(r) => self.collect_routine(midx, r, (ui, mi, ii)),
-                        _ => {}
-                    }
-                }
-                midx += 1;
-            }
-        }
+        // Data and routines (`collect.rs`).
+        self.collect_decls(task, parallel);
     }
 
     fn dup_type(&mut self, name: &Ident) {
@@ -387,78 +375,11 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
         self.emit(d);
     }
 
-    fn declare(&mut self, module: usize, local: bool, name: &Ident, sym: Symbol) {
-        if self.placeholder(name) {
-            return;
-        }
-        let first = |this: &Self, s: Symbol| match s {
-            Symbol::Data(id) => this.data[id.0 as usize].decl,
-            Symbol::Routine(id) => this.routines[id.0 as usize].decl,
-        };
-        // Same-module clash (local or global), then task-wide clash of globals.
-        let clash = if let Some(&s) = self.locals[module].get(&name.name) {
-            Some(s)
-        } else if !local {
-            self.globals.get(&name.name).copied()
-        } else {
-            self.globals
-                .get(&name.name)
-                .copied()
-                .filter(|s| self.sym_module(*s) == module)
-        };
-        if let Some(s) = clash {
-            let span = first(self, s);
-            self.emit(
-                Diagnostic::error(
-                    "E0205",
-                    name.span,
-                    format!("`{}` is declared twice", name.name),
-                )
-                .with_label(span, "first declared here"),
-            );
-            return;
-        }
-        if local {
-            Arc::make_mut(&mut self.locals)[module].insert(&name.name, sym);
-        } else {
-            Arc::make_mut(&mut self.globals).insert(&name.name, sym);
-        }
-    }
-
     fn sym_module(&self, s: Symbol) -> usize {
         match s {
             Symbol::Data(id) => self.data[id.0 as usize].module,
             Symbol::Routine(id) => self.routines[id.0 as usize].module,
         }
-    }
-
-    fn collect_data(&mut self, module: usize, d: &ast::DataDecl) {
-        let ty = self.resolve_type(module, &d.type_name);
-        let id = DataId(self.data.len() as u32);
-        let value = match (&d.init, d.storage, d.dims.is_empty()) {
-            (Some(init), Storage::Const, true) if ty == self.k.num => self.const_num(module, init),
-            _ => None,
-        };
-        Arc::make_mut(&mut self.const_nums).push(value);
-        Arc::make_mut(&mut self.data).push(DataSym {
-            name: d.name.name.clone(),
-            ty: Ty {
-                id: ty,
-                dims: d.dims.len() as u8,
-            },
-            storage: d.storage,
-            module,
-            local: d.scope == ast::Scope::Local,
-            task_local: d.scope == ast::Scope::Task,
-            has_init: d.init.is_some(),
-            decl: d.name.span,
-        });
-        self.declare(
-            module,
-            d.scope == ast::Scope::Local,
-            &d.name,
-            Symbol::Data(id),
-        );
     }
 
     /// The value of a numeric constant expression of literals and module-level `CONST num` data
@@ -473,65 +394,6 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
                 Symbol::Routine(_) => None,
             }
         })
-    }
-
-    fn param_sig(&mut self, module: usize, p: &ast::Param) -> ParamSig {
-        let switch = p.type_name.eq_name("switch");
-        let ty = self.resolve_type(module, &p.type_name);
-        ParamSig {
-            name: p.name.name.clone(),
-            ty: ParamType::One(ty),
-            mode: match p.mode {
-                ast::ParamMode::In => Mode::In,
-                ast::ParamMode::InOut => Mode::InOut,
-                ast::ParamMode::Var => Mode::Var,
-                ast::ParamMode::Pers => Mode::Pers,
-            },
-            optional: p.optional,
-            switch,
-            open_dims: p.open_dims,
-        }
-    }
-
-    fn collect_routine(&mut self, module: usize, r: &ast::Routine, item: (usize, usize, usize)) {
-        let (kind, returns) = match &r.kind {
-            ast::RoutineKind::Proc => (RoutineKind::Proc, None),
-            ast::RoutineKind::Func { return_type } => (
-                RoutineKind::Func,
-                Some(self.resolve_type(module, return_type)),
-            ),
-            ast::RoutineKind::Trap => (RoutineKind::Trap, None),
-        };
-        let mut params = Vec::new();
-        for g in &r.params {
-            let alternatives = g
-                .alternatives
-                .iter()
-                .map(|p| self.param_sig(module, p))
-                .collect();
-            params.push(ParamGroup { alternatives });
-        }
-        let id = RoutineId(self.routines.len() as u32);
-        Arc::make_mut(&mut self.routines).push(RoutineSym {
-            name: r.name.name.clone(),
-            kind,
-            sig: std::sync::Arc::new(Signature {
-                name: r.name.name.clone(),
-                class: if kind == RoutineKind::Func {
-                    RoutineClass::Function
-                } else {
-                    RoutineClass::Instruction
-                },
-                params,
-                returns,
-                pack: String::new(),
-            }),
-            module,
-            local: r.local,
-            decl: r.name.span,
-            item,
-        });
-        self.declare(module, r.local, &r.name, Symbol::Routine(id));
     }
 
     // ------------------------------------------------------------------ bodies
@@ -1191,7 +1053,9 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
                 None => Found::None,
             }
         })();
-        if let (Some(misses), Found::Predef(_) | Found::None) = (&mut self.signal_misses, &found) {
+        // Predefined data is never taken for a signal (`arg_value` registers only names that are
+        // not found at all), so only a name found nowhere can read differently in one pass.
+        if let (Some(misses), Found::None) = (&mut self.signal_misses, &found) {
             misses.push(name.name.to_ascii_lowercase());
         }
         match found {

@@ -224,7 +224,7 @@ fn check_tasks_on(
     let mut program = CheckedProgram::default();
     for t in tasks {
         let mut c = checker::TaskChecker::new(bt, opts, &mut diags, &pers_with_init);
-        c.collect(t);
+        c.collect(t, parallel);
         c.check_bodies(t, parallel);
         program.tasks.push(c.finish(t.name.clone()));
     }

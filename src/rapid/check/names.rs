@@ -81,6 +81,31 @@ impl<'n> NameKey<'n> {
     }
 }
 
+/// A name folded to lower case and hashed ahead of its insertion into a [`NameMap`], so that the
+/// threads that prepare a task's declarations do this work, not the one that enters them.
+#[derive(Debug, Clone)]
+pub struct FoldedName {
+    folded: Box<str>,
+    hash: u64,
+}
+
+impl FoldedName {
+    pub fn new(name: &str) -> Self {
+        Self {
+            folded: name.to_ascii_lowercase().into_boxed_str(),
+            hash: fold_hash(name),
+        }
+    }
+
+    /// The key to look the name up with.
+    pub fn key(&self) -> NameKey<'_> {
+        NameKey {
+            name: &self.folded,
+            hash: self.hash,
+        }
+    }
+}
+
 /// True for a RobotStudio placeholder written where a name stands (`<SMT>`, `<EXP>`, `<ID>`...):
 /// the grammar reads placeholders as names, and no other name starts with `<`.
 pub fn is_placeholder(name: &str) -> bool {
@@ -158,6 +183,26 @@ impl<V> NameMap<V> {
                 e.insert((name.to_ascii_lowercase().into_boxed_str(), value));
             }
         }
+    }
+
+    /// Inserts or replaces a name folded beforehand.
+    pub fn insert_folded(&mut self, name: FoldedName, value: V) {
+        use hashbrown::hash_table::Entry;
+        match self.table.entry(
+            name.hash,
+            |(k, _)| **k == *name.folded,
+            |(k, _)| fold_hash(k),
+        ) {
+            Entry::Occupied(mut e) => e.get_mut().1 = value,
+            Entry::Vacant(e) => {
+                e.insert((name.folded, value));
+            }
+        }
+    }
+
+    /// Makes room for `additional` more names without growing the table again.
+    pub fn reserve(&mut self, additional: usize) {
+        self.table.reserve(additional, |(k, _)| fold_hash(k));
     }
 
     pub fn contains(&self, name: &str) -> bool {

@@ -26,7 +26,7 @@ use crate::rapid::diag::Diagnostic;
 
 /// Tasks whose declarations and routines span less source text than this are checked on one
 /// thread: more threads do not pay off below it.
-const PARALLEL_MIN_BYTES: usize = 256 * 1024;
+pub(super) const PARALLEL_MIN_BYTES: usize = 256 * 1024;
 
 /// The source size of the chunks handed out to the threads: small enough to balance the threads'
 /// work, large enough that the per-chunk set-up (a worker, a merge) does not count.
@@ -35,6 +35,40 @@ const CHUNK_BYTES: usize = 32 * 1024;
 /// Threads that check bodies, the calling one included (the front end's target machine has two
 /// cores; the parser splits its work the same way).
 const THREADS: usize = 2;
+
+/// Runs `job(0..chunks)` on [`THREADS`] threads, each taking the next chunk from a shared counter,
+/// and returns the results in chunk order. A chunk whose thread panicked is `None`, for the caller
+/// to do again on its own thread.
+pub(super) fn on_threads<R: Send>(
+    chunks: usize,
+    job: impl Fn(usize) -> R + Sync,
+) -> Vec<Option<R>> {
+    let next = AtomicUsize::new(0);
+    let run = || {
+        let mut done = Vec::new();
+        loop {
+            let k = next.fetch_add(1, Ordering::Relaxed);
+            if k >= chunks {
+                break;
+            }
+            done.push((k, job(k)));
+        }
+        done
+    };
+    let mut slots: Vec<Option<R>> = Vec::new();
+    slots.resize_with(chunks, || None);
+    std::thread::scope(|scope| {
+        let helpers: Vec<_> = (1..THREADS).map(|_| scope.spawn(run)).collect();
+        let mut all = run();
+        for h in helpers {
+            all.extend(h.join().unwrap_or_default());
+        }
+        for (k, r) in all {
+            slots[k] = Some(r);
+        }
+    });
+    slots
+}
 
 /// What a worker leaves behind besides its diagnostics.
 struct WorkerState {
@@ -85,39 +119,15 @@ impl<'a> TaskChecker<'a, '_> {
             bounds.push(work.len());
         }
         let chunks = bounds.len() - 1;
-        let mut slots: Vec<Option<ChunkResult>> = Vec::new();
-        slots.resize_with(chunks, || None);
-        {
-            let this = &*self;
-            let next = AtomicUsize::new(0);
-            let (work, bounds) = (&work, &bounds);
-            let run = || {
-                let mut done = Vec::new();
-                loop {
-                    let k = next.fetch_add(1, Ordering::Relaxed);
-                    if k >= chunks {
-                        break;
-                    }
-                    let mut diags = Vec::new();
-                    let mut worker = this.fork(&mut diags);
-                    worker.check_items(&work[bounds[k]..bounds[k + 1]]);
-                    let state = worker.into_state();
-                    done.push((k, ChunkResult { diags, state }));
-                }
-                done
-            };
-            std::thread::scope(|scope| {
-                let helpers: Vec<_> = (1..THREADS).map(|_| scope.spawn(run)).collect();
-                let mut all = run();
-                for h in helpers {
-                    // A worker that panicked leaves its chunks empty; they are checked below.
-                    all.extend(h.join().unwrap_or_default());
-                }
-                for (k, r) in all {
-                    slots[k] = Some(r);
-                }
-            });
-        }
+        let this = &*self;
+        let (work_ref, bounds_ref) = (&work, &bounds);
+        let slots = on_threads(chunks, |k| {
+            let mut diags = Vec::new();
+            let mut worker = this.fork(&mut diags);
+            worker.check_items(&work_ref[bounds_ref[k]..bounds_ref[k + 1]]);
+            let state = worker.into_state();
+            ChunkResult { diags, state }
+        });
         // Every worker started from the tables as collection left them.
         let signals_before = self.io_signals.len();
         let packs_before = self.packs_used.len();
