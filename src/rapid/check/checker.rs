@@ -255,7 +255,7 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
                     );
                 }
                 Arc::make_mut(&mut self.modules).push(ModuleInfo {
-                    name: m.name.name.clone(),
+                    name: m.name.name.as_str().to_owned(),
                     file: unit.file,
                     unit: ui,
                     index: mi,
@@ -277,7 +277,7 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
                         _ => continue,
                     };
                     let def = TypeDef {
-                        name: name.name.clone(),
+                        name: name.name.as_str().to_owned(),
                         kind: TypeKind::Opaque,
                         class: ValueClass::Value,
                         pack: None,
@@ -323,7 +323,7 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
                             ));
                         }
                         fields.push(Field {
-                            name: f.name.name.clone(),
+                            name: f.name.name.as_str().to_owned(),
                             ty,
                         });
                     }
@@ -1056,7 +1056,7 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
         // Predefined data is never taken for a signal (`arg_value` registers only names that are
         // not found at all), so only a name found nowhere can read differently in one pass.
         if let (Some(misses), Found::None) = (&mut self.signal_misses, &found) {
-            misses.push(name.name.to_ascii_lowercase());
+            misses.push(name.name.as_str().to_ascii_lowercase());
         }
         match found {
             Found::Data(d) => Ok(d),
@@ -2003,7 +2003,7 @@ impl<'a, 'd> TaskChecker<'a, 'd> {
             if self.signals.get(&n.name).is_none() {
                 self.signals.insert(&n.name, self.io_signals.len());
                 self.io_signals.push(IoSignal {
-                    name: n.name.clone(),
+                    name: n.name.as_str().to_owned(),
                     ty: id,
                     first_use: n.span,
                 });

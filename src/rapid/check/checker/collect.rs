@@ -54,7 +54,7 @@ fn data_sym<E>(
 ) -> Result<DataSym, E> {
     let id = resolve(module, &d.type_name)?;
     Ok(DataSym {
-        name: d.name.name.to_string(),
+        name: d.name.name.as_str().to_owned(),
         ty: crate::rapid::check::types::Ty {
             id,
             dims: d.dims.len() as u8,
@@ -90,7 +90,7 @@ fn routine_sym<E>(
             let switch = p.type_name.eq_name("switch");
             let ty = resolve(module, &p.type_name)?;
             alternatives.push(ParamSig {
-                name: p.name.name.to_string(),
+                name: p.name.name.as_str().to_owned(),
                 ty: ParamType::One(ty),
                 mode: match p.mode {
                     ast::ParamMode::In => Mode::In,
@@ -106,10 +106,10 @@ fn routine_sym<E>(
         params.push(ParamGroup { alternatives });
     }
     Ok(RoutineSym {
-        name: r.name.name.to_string(),
+        name: r.name.name.as_str().to_owned(),
         kind,
         sig: Arc::new(Signature {
-            name: r.name.name.to_string(),
+            name: r.name.name.as_str().to_owned(),
             class: if kind == RoutineKind::Func {
                 RoutineClass::Function
             } else {
