@@ -127,3 +127,40 @@ ENDMODULE
     let units = [unit(1, first), unit(0, &module()), unit(2, &second)];
     assert_eq!(check("signal of the same type in a later chunk", &units), 0);
 }
+
+/// Declarations are prepared in chunks on two threads and entered in source order: duplicates,
+/// unknown and option-package types, placeholders and `CONST num` array sizes whose first
+/// declaration is in one chunk and whose use or repetition is in a chunk far behind it.
+#[test]
+fn declarations_across_the_collection_chunks() {
+    let first = "MODULE DeclA
+  CONST num nSize := 3;
+  VAR num nTwice;
+  VAR nosuchtype xUnknown;
+  VAR socketdev sockEarly;
+  PERS num <ID> := 1;
+  PROC pTwice()
+  ENDPROC
+  FUNC num fWrong(nosuchtype a, \\num b)
+    RETURN 1;
+  ENDFUNC
+ENDMODULE
+";
+    let second = "MODULE DeclB
+  VAR num nTwice;
+  VAR num arr{nSize};
+  VAR num arr2{nSize * 2, nSize};
+  LOCAL VAR socketdev sockLate;
+  PROC pTwice()
+  ENDPROC
+  FUNC otherunknown fLate(num a)
+    RETURN a;
+  ENDFUNC
+  PROC main()
+    arr{1} := fWrong(0);
+  ENDPROC
+ENDMODULE
+";
+    let units = [unit(1, first), unit(0, &module()), unit(2, second)];
+    assert!(check("declarations in far-apart chunks", &units) >= 6);
+}
