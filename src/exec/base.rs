@@ -30,6 +30,8 @@ fn select(table: &BuiltinTable) -> Selection {
     let tt = &table.types;
     let mut known: std::collections::HashSet<String> =
         NATIVE.iter().map(|n| n.to_string()).collect();
+    // A `loadsession` is a handle the interpreter keeps as it keeps an `iodev` (`modules.rs`).
+    known.insert("loadsession".to_string());
     let mut types = Vec::new();
     let mut unmodelled = Vec::new();
     for (_, def) in tt.iter() {
@@ -67,6 +69,9 @@ fn select(table: &BuiltinTable) -> Selection {
             }
             _ if def.name.eq_ignore_ascii_case("triggdata") => {
                 Some(super::trigg::TRIGGDATA_DECL.to_string())
+            }
+            _ if def.name.eq_ignore_ascii_case("datapos") => {
+                Some(super::builtins_data::DATAPOS_DECL.to_string())
             }
             // A mechanical unit is known by its name (`builtins_tasks.rs`).
             _ if def.name.eq_ignore_ascii_case("mecunit") => {

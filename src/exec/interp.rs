@@ -178,8 +178,12 @@ pub struct Machine<'p, 'c> {
     pub(crate) ints: super::interrupts::Interrupts,
     /// The frame depth whose UNDO handler runs now (0: none); its ERROR handler takes no errors.
     pub(crate) undo_depth: usize,
+    /// The modules loaded at run time (`modules.rs`); loading one changes `prog`.
+    pub(crate) modules: super::modules::Session<'p>,
     /// The event routine that runs now, as an `event_type` value (0: EVENT_NONE).
     pub(crate) event: u8,
+    /// The data searches of `SetDataSearch`, as global slots; a `datapos` holds the number.
+    pub(crate) searches: Vec<Vec<u32>>,
 }
 
 impl<'p, 'c> Machine<'p, 'c> {
@@ -191,10 +195,11 @@ impl<'p, 'c> Machine<'p, 'c> {
         max_depth: usize,
     ) -> Self {
         let next_poll = budget.min(ctl.quantum());
+        let mem = super::modules::initial_memory(prog);
         Machine {
             prog,
-            mem: prog.global_init.clone(),
-            top: prog.global_init.len(),
+            top: mem.len(),
+            mem,
             ret: Value::Unit,
             refs: Vec::new(),
             frames: Vec::new(),
@@ -215,8 +220,15 @@ impl<'p, 'c> Machine<'p, 'c> {
             handling: Vec::new(),
             ints: Default::default(),
             undo_depth: 0,
+            modules: super::modules::Session::new(prog),
             event: 0,
+            searches: Vec::new(),
         }
+    }
+
+    /// The routines of the active calls, outermost first (what `UnLoad` may not remove).
+    pub(crate) fn active_routines(&self) -> impl Iterator<Item = u32> + '_ {
+        self.frames.iter().map(|f| f.routine)
     }
 
     /// Initialises module data in declaration order, then runs the entry procedure.

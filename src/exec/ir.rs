@@ -242,6 +242,11 @@ pub struct GlobalIr {
     pub shared_pers: bool,
     pub init: Option<Ex>,
     pub span: Span,
+    /// The module that declares it (`BASE` for predefined data, empty for I/O signals), for
+    /// `SetDataSearch \InMod`.
+    pub module: std::sync::Arc<str>,
+    /// Declared `LOCAL` (`SetDataSearch \LocalSym`).
+    pub local: bool,
 }
 
 /// The loaded program of one task.
@@ -263,6 +268,8 @@ pub struct Program {
     pub uses_motion: bool,
     /// The routines compiled to closures, which is what runs.
     pub code: std::sync::Arc<super::compile::Code>,
+    /// What loading modules at run time needs (`modules.rs`).
+    pub dynamic: super::modules::Dynamic,
 }
 
 impl Program {

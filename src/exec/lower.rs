@@ -116,6 +116,8 @@ pub struct Lowerer {
     orient_ty: Option<u16>,
     /// Set when a motion instruction or function is lowered.
     uses_motion: bool,
+    /// Set when `Load` or `StartLoad` is lowered (`modules.rs`).
+    loads_modules: bool,
 }
 
 type L<T> = Option<T>;
@@ -156,6 +158,7 @@ pub fn lower_program(
         pos_ty: None,
         orient_ty: None,
         uses_motion: false,
+        loads_modules: false,
     };
     lw.collect_types(modules);
     lw.pos_ty = match lw.types.lookup("pos") {
@@ -178,6 +181,8 @@ pub fn lower_program(
                     shared_pers: false,
                     init: None,
                     span: Span::default(),
+                    module: std::sync::Arc::from("BASE"),
+                    local: false,
                 });
                 lw.global_init.push(d.value);
                 lw.global_map.insert(
@@ -204,6 +209,8 @@ pub fn lower_program(
             shared_pers: false,
             init: None,
             span: Span::default(),
+            module: std::sync::Arc::from(""),
+            local: false,
         });
         lw.global_init.push(Value::Signal(i as u32));
         lw.global_map.insert(
@@ -252,6 +259,7 @@ pub fn lower_program(
         errno_slot,
         uses_motion: lw.uses_motion,
         code: Default::default(),
+        dynamic: super::modules::Dynamic::new(lw.loads_modules),
     };
     if !failed {
         program.code = std::sync::Arc::new(super::compile::compile(&program));
@@ -399,6 +407,7 @@ impl Lowerer {
         let mut out = Vec::new();
         for (m, module) in modules.iter().enumerate() {
             self.module = m;
+            let module_name: std::sync::Arc<str> = std::sync::Arc::from(module.name.name.as_str());
             for item in &module.items {
                 let ast::Item::Data(d) = item else { continue };
                 let Some(ty) = self.resolve_type(&d.type_name) else {
@@ -442,6 +451,8 @@ impl Lowerer {
                     shared_pers: pers && d.scope == ast::Scope::Global,
                     init: None,
                     span: d.span,
+                    module: std::sync::Arc::clone(&module_name),
+                    local: d.scope == ast::Scope::Local,
                 });
                 self.global_init.push(if dims.is_empty() {
                     self.types.default_value(ty)
@@ -1513,6 +1524,12 @@ impl Lowerer {
                 }
             };
             let bargs = self.bind_builtin(sig, args, span)?;
+            // A module loaded at run time may move the robot.
+            self.loads_modules |= matches!(
+                sig.id,
+                B::Modules(super::modules::Mo::Load | super::modules::Mo::StartLoad)
+            );
+            self.uses_motion |= self.loads_modules;
             self.uses_motion |= matches!(
                 sig.id,
                 B::Motion(_)
