@@ -465,10 +465,9 @@ fn session_of(m: &mut Machine<'_, '_>, a: &[BArg], i: usize) -> R<Option<usize>>
 
 /// `line:col` of a byte offset in a text.
 fn line_col(text: &str, offset: u32) -> (usize, usize) {
-    let before = text.get(..offset as usize).unwrap_or(text);
-    let line = before.matches('\n').count() + 1;
-    let col = before.rsplit('\n').next().map_or(0, |l| l.chars().count()) + 1;
-    (line, col)
+    let starts = crate::rapid::source::line_starts(text);
+    let at = crate::rapid::source::line_col_in(text, &starts, offset);
+    (at.line as usize, at.col as usize)
 }
 
 /// The first error among the diagnostics, as `path:line:col: message` (positions in the

@@ -129,6 +129,24 @@ pub struct LineCol {
     pub col: u32,
 }
 
+/// The 1-based line and column of a byte offset (clamped to the text), given the text's line
+/// starts (see [`line_starts`]).
+pub fn line_col_in(text: &str, line_starts: &[u32], offset: u32) -> LineCol {
+    let offset = offset.min(text.len() as u32);
+    let line = line_starts.partition_point(|&s| s <= offset).max(1) - 1;
+    let start = line_starts.get(line).map_or(0, |&s| s as usize);
+    // Offsets inside a multi-byte character count as that character.
+    let mut end = offset as usize;
+    while !text.is_char_boundary(end) {
+        end -= 1;
+    }
+    let col = text[start..end].chars().count() as u32 + 1;
+    LineCol {
+        line: line as u32 + 1,
+        col,
+    }
+}
+
 /// One source file.
 #[derive(Debug, Clone)]
 pub struct SourceFile {
@@ -153,19 +171,7 @@ impl SourceFile {
 
     /// The 1-based line and column of a byte offset (clamped to the text).
     pub fn line_col(&self, offset: u32) -> LineCol {
-        let offset = offset.min(self.text.len() as u32);
-        let line = self.line_starts.partition_point(|&s| s <= offset).max(1) - 1;
-        let start = self.line_starts[line] as usize;
-        // Offsets inside a multi-byte character count as that character.
-        let mut end = offset as usize;
-        while !self.text.is_char_boundary(end) {
-            end -= 1;
-        }
-        let col = self.text[start..end].chars().count() as u32 + 1;
-        LineCol {
-            line: line as u32 + 1,
-            col,
-        }
+        line_col_in(&self.text, &self.line_starts, offset)
     }
 
     /// The text of a 1-based line without its line ending; empty past the end.
@@ -189,7 +195,8 @@ impl SourceFile {
     }
 }
 
-fn line_starts(text: &str) -> Vec<u32> {
+/// Byte offsets where the lines of `text` start (the first is 0).
+pub fn line_starts(text: &str) -> Vec<u32> {
     let mut starts = vec![0];
     starts.extend(
         text.bytes()
